@@ -1,0 +1,68 @@
+package raytracer.geometry;
+
+import raytracer.math.Vec3;
+
+/**
+ * An infinite plane through a point, with a unit normal. Immutable; safe to share.
+ *
+ * <p>A ray parallel to the plane (including one lying in it) never hits it: the test is an
+ * exact comparison of {@code n.d} with zero, so no NaN or infinite parameter can come out.
+ */
+public final class Plane implements Shape {
+
+    private final Vec3 point;
+    private final Vec3 normal;
+    private final double magnitude;
+
+    /** @param normal any non-zero direction; it is normalised */
+    public Plane(Vec3 point, Vec3 normal) {
+        if (!point.isFinite()) {
+            throw new IllegalArgumentException("plane point must be finite: " + point);
+        }
+        if (!normal.isFinite() || normal.isZero()) {
+            throw new IllegalArgumentException("plane normal must be a non-zero finite vector: " + normal);
+        }
+        this.point = point;
+        this.normal = normal.normalized();
+        this.magnitude = point.maxAbs();
+    }
+
+    public Vec3 point() {
+        return point;
+    }
+
+    public Vec3 normal() {
+        return normal;
+    }
+
+    @Override
+    public double intersect(Ray ray, double tMax, int primitive) {
+        double denom = normal.x() * ray.dx + normal.y() * ray.dy + normal.z() * ray.dz;
+        if (denom == 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double num = (point.x() - ray.ox) * normal.x() + (point.y() - ray.oy) * normal.y()
+                + (point.z() - ray.oz) * normal.z();
+        double t = num / denom;
+        return t > 0 && t < tMax ? t : Double.POSITIVE_INFINITY;
+    }
+
+    @Override
+    public SurfacePoint surfaceAt(Ray ray, double t, int primitive) {
+        Vec3 p = ray.at(t);
+        // Project the point back onto the plane: removes the error that t carries along the normal.
+        double h = p.minus(point).dot(normal);
+        p = p.minus(normal.times(h));
+        return new SurfacePoint(p, normal, magnitude);
+    }
+
+    @Override
+    public Aabb bounds(int primitive) {
+        return Aabb.UNBOUNDED;
+    }
+
+    @Override
+    public String toString() {
+        return "Plane[point=" + point + ", normal=" + normal + "]";
+    }
+}

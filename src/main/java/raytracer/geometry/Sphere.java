@@ -1,0 +1,89 @@
+package raytracer.geometry;
+
+import raytracer.math.Vec3;
+
+/**
+ * A sphere. Immutable; safe to share between threads.
+ *
+ * <p>The intersection is the numerically careful form of Ray Tracing Gems, chapter 7: the
+ * discriminant is computed from the ray's distance to the centre ({@code r^2 - |f - (f.d)d|^2})
+ * rather than as {@code b^2 - 4ac}, which cancels catastrophically for small or distant spheres;
+ * {@code c = |f|^2 - r^2} is computed as {@code (|f| - r)(|f| + r)}; and the two roots come from
+ * the stable pair {@code q}, {@code c/q}, so that neither is the difference of nearly equal
+ * numbers.
+ */
+public final class Sphere implements Shape {
+
+    private final Vec3 center;
+    private final double radius;
+    private final double cx, cy, cz, r2, magnitude;
+
+    public Sphere(Vec3 center, double radius) {
+        if (!center.isFinite()) {
+            throw new IllegalArgumentException("sphere centre must be finite: " + center);
+        }
+        if (!(radius > 0) || !Double.isFinite(radius)) {
+            throw new IllegalArgumentException("sphere radius must be a positive finite number: " + radius);
+        }
+        this.center = center;
+        this.radius = radius;
+        this.cx = center.x();
+        this.cy = center.y();
+        this.cz = center.z();
+        this.r2 = radius * radius;
+        this.magnitude = center.maxAbs() + radius;
+    }
+
+    public Vec3 center() {
+        return center;
+    }
+
+    public double radius() {
+        return radius;
+    }
+
+    @Override
+    public double intersect(Ray ray, double tMax, int primitive) {
+        double fx = ray.ox - cx, fy = ray.oy - cy, fz = ray.oz - cz;
+        double b = fx * ray.dx + fy * ray.dy + fz * ray.dz; // f.d, half the textbook b
+        double lx = fx - b * ray.dx, ly = fy - b * ray.dy, lz = fz - b * ray.dz;
+        double disc = r2 - (lx * lx + ly * ly + lz * lz); // r^2 - (distance from centre to line)^2
+        if (!(disc >= 0)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double flen = Math.sqrt(fx * fx + fy * fy + fz * fz);
+        double c = (flen - radius) * (flen + radius);
+        double q = -(b + Math.copySign(Math.sqrt(disc), b));
+        if (q == 0) { // tangent at the origin itself: no hit with t > 0
+            return Double.POSITIVE_INFINITY;
+        }
+        double t0 = c / q, t1 = q;
+        double near = Math.min(t0, t1), far = Math.max(t0, t1);
+        if (near > 0 && near < tMax) {
+            return near;
+        }
+        if (far > 0 && far < tMax) {
+            return far;
+        }
+        return Double.POSITIVE_INFINITY;
+    }
+
+    @Override
+    public SurfacePoint surfaceAt(Ray ray, double t, int primitive) {
+        // Offset from the centre computed directly, then projected back onto the sphere.
+        Vec3 n = new Vec3(ray.ox - cx + t * ray.dx, ray.oy - cy + t * ray.dy, ray.oz - cz + t * ray.dz).normalized();
+        Vec3 p = new Vec3(cx + radius * n.x(), cy + radius * n.y(), cz + radius * n.z());
+        return new SurfacePoint(p, n, magnitude);
+    }
+
+    @Override
+    public Aabb bounds(int primitive) {
+        Vec3 r = new Vec3(radius, radius, radius);
+        return new Aabb(center.minus(r), center.plus(r));
+    }
+
+    @Override
+    public String toString() {
+        return "Sphere[center=" + center + ", radius=" + radius + "]";
+    }
+}

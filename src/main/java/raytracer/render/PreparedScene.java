@@ -1,0 +1,75 @@
+package raytracer.render;
+
+import java.util.List;
+import raytracer.geometry.Intersector;
+import raytracer.geometry.Shape;
+import raytracer.geometry.ShapeList;
+import raytracer.math.Rgb;
+import raytracer.scene.Scene;
+import raytracer.scene.SceneObject;
+import raytracer.shading.DirectionalLight;
+import raytracer.shading.Material;
+
+/**
+ * A scene turned into the flat arrays that the per-ray code reads: the intersector over all
+ * shapes, the material of each shape by index, and the lights that can contribute (lights of
+ * zero intensity are dropped). Built once per render; immutable and shared by all workers.
+ */
+public final class PreparedScene {
+
+    final Scene scene;
+    final Intersector world;
+    final Shape[] shapes;
+    final Material[] materials;
+    /** Unit directions toward the lights, and their intensities, as parallel arrays. */
+    final double[] lx, ly, lz, lr, lg, lb;
+    final double ar, ag, ab;
+    final double bgr, bgg, bgb;
+    final int depth;
+
+    public PreparedScene(Scene scene) {
+        this(scene, new ShapeList(scene.objects().stream().map(SceneObject::shape).toList()));
+    }
+
+    /** With a given intersector over {@code scene.objects()}'s shapes, in order. */
+    public PreparedScene(Scene scene, Intersector world) {
+        this.scene = scene;
+        this.world = world;
+        List<SceneObject> objects = scene.objects();
+        this.shapes = objects.stream().map(SceneObject::shape).toArray(Shape[]::new);
+        this.materials = objects.stream().map(SceneObject::material).toArray(Material[]::new);
+        List<DirectionalLight> lights = scene.lights().stream().filter(l -> !l.intensity().isBlack()).toList();
+        int n = lights.size();
+        lx = new double[n];
+        ly = new double[n];
+        lz = new double[n];
+        lr = new double[n];
+        lg = new double[n];
+        lb = new double[n];
+        for (int j = 0; j < n; j++) {
+            DirectionalLight l = lights.get(j);
+            lx[j] = l.direction().x();
+            ly[j] = l.direction().y();
+            lz[j] = l.direction().z();
+            lr[j] = l.intensity().r();
+            lg[j] = l.intensity().g();
+            lb[j] = l.intensity().b();
+        }
+        Rgb a = scene.ambient(), bg = scene.background();
+        ar = a.r();
+        ag = a.g();
+        ab = a.b();
+        bgr = bg.r();
+        bgg = bg.g();
+        bgb = bg.b();
+        depth = scene.settings().depth();
+    }
+
+    public Scene scene() {
+        return scene;
+    }
+
+    public Intersector world() {
+        return world;
+    }
+}

@@ -1,0 +1,187 @@
+package raytracer.render;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.concurrent.atomic.LongAdder;
+import raytracer.scene.RenderSettings;
+
+/**
+ * One render in progress. Worker threads take tiles in order from a shared counter; each pixel is
+ * computed from the scene and its own position only, so the image is bit-identical whatever the
+ * number of threads and the order in which tiles finish. {@link #cancel()} makes every worker stop
+ * before its next row of pixels. Thread-safe.
+ */
+public final class RenderJob {
+
+    /** The outcome of a render: its framebuffer (complete or not) and its figures. */
+    public record Result(Framebuffer framebuffer, RenderStats stats) {
+    }
+
+    private final PreparedScene scene;
+    private final List<Tile> tiles;
+    private final int threads;
+    private final TileListener listener;
+    private final Framebuffer framebuffer;
+    private final AtomicInteger nextTile = new AtomicInteger();
+    private final AtomicInteger tilesDone = new AtomicInteger();
+    private final AtomicInteger running = new AtomicInteger();
+    private final LongAdder rays = new LongAdder();
+    private final AtomicReference<Throwable> failure = new AtomicReference<>();
+    private final CountDownLatch finished = new CountDownLatch(1);
+    private volatile boolean cancelled;
+    private volatile Result result;
+    private long startNanos;
+
+    RenderJob(PreparedScene scene, List<Tile> tiles, int threads, TileListener listener) {
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads must be at least 1: " + threads);
+        }
+        this.scene = scene;
+        this.tiles = tiles;
+        this.threads = Math.min(threads, Math.max(1, tiles.size()));
+        this.listener = listener;
+        RenderSettings s = scene.scene().settings();
+        this.framebuffer = new Framebuffer(s.width(), s.height());
+    }
+
+    void start() {
+        startNanos = System.nanoTime();
+        listener.renderStarted(framebuffer.width(), framebuffer.height(), tiles.size());
+        running.set(threads);
+        List<Thread> workers = new ArrayList<>(threads);
+        for (int i = 0; i < threads; i++) {
+            Thread t = new Thread(this::work, "render-" + i);
+            t.setDaemon(true);
+            workers.add(t);
+        }
+        workers.forEach(Thread::start);
+    }
+
+    private void work() {
+        try {
+            RenderSettings s = scene.scene().settings();
+            Tracer tracer = new Tracer(scene);
+            PixelSampler sampler = new PixelSampler(new PrimaryRays(scene.scene().camera(), s.width(), s.height()),
+                    tracer, s.samples(), s.width());
+            double[] px = new double[3];
+            long counted = 0;
+            while (!cancelled) {
+                int index = nextTile.getAndIncrement();
+                if (index >= tiles.size()) {
+                    break;
+                }
+                Tile tile = tiles.get(index);
+                listener.tileStarted(tile);
+                boolean complete = true;
+                for (int y = tile.y(); y < tile.y() + tile.height(); y++) {
+                    if (cancelled) {
+                        complete = false;
+                        break;
+                    }
+                    for (int x = tile.x(); x < tile.x() + tile.width(); x++) {
+                        sampler.pixel(x, y, px);
+                        framebuffer.set(x, y, px[0], px[1], px[2]);
+                    }
+                }
+                rays.add(tracer.rays() - counted);
+                counted = tracer.rays();
+                if (complete) {
+                    tilesDone.incrementAndGet();
+                    listener.tileFinished(tile, framebuffer);
+                }
+            }
+        } catch (Throwable e) {
+            failure.compareAndSet(null, e);
+            cancelled = true;
+        } finally {
+            if (running.decrementAndGet() == 0) {
+                finish();
+            }
+        }
+    }
+
+    private void finish() {
+        RenderStats.Outcome outcome = failure.get() != null ? RenderStats.Outcome.FAILED
+                : tilesDone.get() == tiles.size() ? RenderStats.Outcome.COMPLETED : RenderStats.Outcome.CANCELLED;
+        RenderStats stats = new RenderStats(framebuffer.width(), framebuffer.height(), threads, tilesDone.get(),
+                tiles.size(), rays.sum(), System.nanoTime() - startNanos, outcome);
+        result = new Result(framebuffer, stats);
+        try {
+            listener.renderFinished(stats);
+        } finally {
+            finished.countDown();
+        }
+    }
+
+    /** Asks the workers to stop; they do before their next row of pixels. Returns at once. */
+    public void cancel() {
+        cancelled = true;
+    }
+
+    public boolean isCancelled() {
+        return cancelled;
+    }
+
+    public boolean isDone() {
+        return finished.getCount() == 0;
+    }
+
+    /**
+     * Waits for the end of the render.
+     *
+     * @throws RenderException if a worker failed
+     */
+    public Result await() {
+        boolean interrupted = false;
+        while (true) {
+            try {
+                finished.await();
+                break;
+            } catch (InterruptedException e) {
+                interrupted = true;
+                cancel();
+            }
+        }
+        if (interrupted) {
+            Thread.currentThread().interrupt();
+        }
+        Throwable f = failure.get();
+        if (f != null) {
+            throw new RenderException("the render failed: " + f, f);
+        }
+        return result;
+    }
+
+    public Framebuffer framebuffer() {
+        return framebuffer;
+    }
+
+    public List<Tile> tiles() {
+        return tiles;
+    }
+
+    public int tilesDone() {
+        return tilesDone.get();
+    }
+
+    public int tilesTotal() {
+        return tiles.size();
+    }
+
+    /** Rays traced so far (updated as tiles end). */
+    public long raysSoFar() {
+        return rays.sum();
+    }
+
+    public int threads() {
+        return threads;
+    }
+
+    /** Nanoseconds since the render started. */
+    public long elapsedNanos() {
+        return System.nanoTime() - startNanos;
+    }
+}

@@ -1,0 +1,133 @@
+package raytracer.render;
+
+import raytracer.geometry.Hit;
+import raytracer.geometry.Ray;
+import raytracer.geometry.RayOffset;
+import raytracer.geometry.SurfacePoint;
+import raytracer.math.Vec3;
+import raytracer.shading.Material;
+
+/**
+ * The reference shading model, and the one place in the code where it is written. For a ray
+ * {@code r} whose first hit is object {@code o} with material {@code (C, kd, ks, n)} and unit
+ * normal {@code N} turned against the ray:
+ *
+ * <pre>
+ *   C_r = kd Ia C                                  ambient
+ *       + kd sum_j (N.L_j) I_j C                   diffuse, lights j visible from the point
+ *       + ks sum_j (N.H_j)^n I_j C                 specular, H_j = normalize(L_j - dir)
+ *       + ks C C_refl(r, o)                        mirror reflection, dir - 2 (dir.N) N
+ * </pre>
+ *
+ * <p>per RGB channel, a light {@code j} being visible when {@code N.L_j > 0} and its shadow ray
+ * hits nothing. A ray that hits nothing sees the background (black by default). The recursion
+ * is unrolled into a loop that carries the weight {@code prod ks C} of the path so far, so that
+ * even the deepest bound costs no stack; {@code depth} bounces at most. Nothing is clamped here.
+ *
+ * <p>Only work that can change the result is done: no shadow ray where {@code N.L <= 0} or the
+ * material has neither diffuse nor specular response, no reflected ray where {@code ks C} is
+ * black or the bound is reached.
+ *
+ * <p>Not thread-safe: each render worker owns one (it counts the rays it traces).
+ */
+public final class Tracer {
+
+    private final PreparedScene s;
+    private long rays;
+
+    public Tracer(PreparedScene scene) {
+        this.s = scene;
+    }
+
+    /** Rays traced so far by this tracer. */
+    public long rays() {
+        return rays;
+    }
+
+    /** The colour seen along {@code ray}, written to {@code out[0..2]}. */
+    public void trace(Ray ray, double[] out) {
+        double cr = 0, cg = 0, cb = 0;  // C_r accumulated
+        double wr = 1, wg = 1, wb = 1;  // weight of the current path: prod of ks C
+        for (int bounce = 0; ; bounce++) {
+            rays++;
+            Hit hit = s.world.closestHit(ray, Double.POSITIVE_INFINITY);
+            if (hit == null) {
+                cr += wr * s.bgr;
+                cg += wg * s.bgg;
+                cb += wb * s.bgb;
+                break;
+            }
+            Material m = s.materials[hit.shape()];
+            SurfacePoint sp = s.shapes[hit.shape()].surfaceAt(ray, hit.t(), hit.primitive());
+            double dx = ray.dx, dy = ray.dy, dz = ray.dz;
+            Vec3 gn = sp.normal();
+            double nx = gn.x(), ny = gn.y(), nz = gn.z();
+            double nd = nx * dx + ny * dy + nz * dz;
+            if (nd > 0) { // orient N against the ray
+                nx = -nx;
+                ny = -ny;
+                nz = -nz;
+                nd = -nd;
+            }
+            Vec3 n = new Vec3(nx, ny, nz);
+            double kr = m.color().r(), kg = m.color().g(), kb = m.color().b();
+            double kd = m.kd(), ks = m.ks();
+
+            // kd Ia C
+            double lr = kd * s.ar * kr, lg = kd * s.ag * kg, lb = kd * s.ab * kb;
+
+            Vec3 origin = null; // where secondary rays start, computed once if needed
+            if ((kd > 0 || ks > 0) && !m.color().isBlack()) {
+                for (int j = 0; j < s.lx.length; j++) {
+                    double ljx = s.lx[j], ljy = s.ly[j], ljz = s.lz[j];
+                    double nl = nx * ljx + ny * ljy + nz * ljz;
+                    if (!(nl > 0)) {
+                        continue; // the light is behind the surface: no shadow ray
+                    }
+                    if (origin == null) {
+                        origin = RayOffset.origin(sp, n);
+                    }
+                    rays++;
+                    if (s.world.occluded(new Ray(origin.x(), origin.y(), origin.z(), ljx, ljy, ljz),
+                            Double.POSITIVE_INFINITY)) {
+                        continue;
+                    }
+                    // kd (N.L_j) I_j C
+                    double diffuse = kd * nl;
+                    // ks (N.H_j)^n I_j C with H_j = normalize(L_j - dir)
+                    double specular = 0;
+                    if (ks > 0) {
+                        double hx = ljx - dx, hy = ljy - dy, hz = ljz - dz;
+                        double hl = Math.sqrt(hx * hx + hy * hy + hz * hz);
+                        double nh = (nx * hx + ny * hy + nz * hz) / hl;
+                        specular = nh > 0 ? ks * Math.pow(nh, m.n()) : 0;
+                    }
+                    double f = diffuse + specular;
+                    lr += f * s.lr[j] * kr;
+                    lg += f * s.lg[j] * kg;
+                    lb += f * s.lb[j] * kb;
+                }
+            }
+            cr += wr * lr;
+            cg += wg * lg;
+            cb += wb * lb;
+
+            // ks C C_refl: only while the bound allows and ks C is not black
+            if (bounce >= s.depth || !m.reflects()) {
+                break;
+            }
+            wr *= ks * kr;
+            wg *= ks * kg;
+            wb *= ks * kb;
+            if (origin == null) {
+                origin = RayOffset.origin(sp, n);
+            }
+            double rx = dx - 2 * nd * nx, ry = dy - 2 * nd * ny, rz = dz - 2 * nd * nz;
+            double rl = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            ray = new Ray(origin.x(), origin.y(), origin.z(), rx / rl, ry / rl, rz / rl);
+        }
+        out[0] = cr;
+        out[1] = cg;
+        out[2] = cb;
+    }
+}
