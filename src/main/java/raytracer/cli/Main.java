@@ -1,0 +1,65 @@
+package raytracer.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Parameters;
+
+/**
+ * The program: {@code raytracer [SCENE]} opens the window, {@code raytracer render ...} renders
+ * headless. Exit codes: 0 success, 1 failure (I/O, internal), 2 bad usage or scene errors.
+ */
+@Command(name = "raytracer", mixinStandardHelpOptions = true, versionProvider = Main.Version.class,
+        description = {"A raytracer of the reference shading model.",
+                "Without a subcommand, opens the window on SCENE (or on the bundled default scene)."},
+        subcommands = {RenderCommand.class},
+        footer = {"", "Exit codes: 0 success, 1 failure (I/O or internal), 2 bad usage or scene errors."})
+public final class Main implements Callable<Integer> {
+
+    public static final int OK = 0;
+    public static final int FAILURE = 1;
+    public static final int SCENE_ERROR = 2;
+
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENE", description = "Scene file to open in the window.")
+    Path scene;
+
+    @Override
+    public Integer call() {
+        raytracer.ui.RaytracerWindow.open(scene);
+        return OK;
+    }
+
+    public static void main(String[] args) {
+        int code = run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true));
+        if (code != OK || args.length > 0 && !isWindow(args)) {
+            System.exit(code);
+        }
+        // The window keeps the JVM alive; it exits when the window closes.
+    }
+
+    private static boolean isWindow(String[] args) {
+        return args.length == 1 && !args[0].startsWith("-") && !args[0].equals("render") && !args[0].equals("bench");
+    }
+
+    /** Runs the program with the given streams and returns its exit code (for tests). */
+    public static int run(String[] args, PrintWriter out, PrintWriter err) {
+        CommandLine cl = new CommandLine(new Main());
+        cl.setOut(out);
+        cl.setErr(err);
+        cl.setExecutionExceptionHandler((e, commandLine, parseResult) -> {
+            commandLine.getErr().println("error: " + e);
+            return FAILURE;
+        });
+        return cl.execute(args);
+    }
+
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            String v = Main.class.getPackage().getImplementationVersion();
+            return new String[] {"raytracer " + (v == null ? "(development build)" : v)};
+        }
+    }
+}

@@ -1,0 +1,136 @@
+package raytracer.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import raytracer.image.ImageFiles;
+import raytracer.image.ImageFormat;
+import raytracer.lang.SceneError;
+import raytracer.lang.SceneException;
+import raytracer.lang.SceneParser;
+import raytracer.render.PreparedScene;
+import raytracer.render.RenderJob;
+import raytracer.render.RenderStats;
+import raytracer.render.Renderer;
+import raytracer.render.TileListener;
+import raytracer.scene.RenderSettings;
+import raytracer.scene.Scene;
+
+/** {@code render SCENE -o OUT}: renders a scene file to an image without opening a window. */
+@Command(name = "render", mixinStandardHelpOptions = true,
+        description = {"Renders SCENE to an image file (PNG or PPM, from the extension of OUT).",
+                "Prints the image size, the time spent parsing, preparing and rendering, the rays traced",
+                "and the rays per second on standard error. Options override the scene's settings."},
+        footer = {"", "Exit codes: 0 success, 1 failure (I/O or internal), 2 bad usage or scene errors."})
+public final class RenderCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "SCENE", description = "The scene file.")
+    Path scene;
+
+    @Option(names = {"-o", "--output"}, required = true, paramLabel = "OUT",
+            description = "The image to write: *.png or *.ppm (binary P6).")
+    Path output;
+
+    @Option(names = "--width", paramLabel = "W", description = "Image width in pixels (default: the scene's).")
+    Integer width;
+
+    @Option(names = "--height", paramLabel = "H", description = "Image height in pixels (default: the scene's).")
+    Integer height;
+
+    @Option(names = "--depth", paramLabel = "N", description = "Reflection bound: mirror bounces per path, 0 for none (default: the scene's).")
+    Integer depth;
+
+    @Option(names = "--samples", paramLabel = "N", description = "N x N stratified samples per pixel (default: the scene's).")
+    Integer samples;
+
+    @Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: one per core, ${DEFAULT-VALUE}).",
+            defaultValue = "0")
+    int threads;
+
+    @Option(names = "--quiet", description = "Print nothing but errors.")
+    boolean quiet;
+
+    @Override
+    public Integer call() {
+        PrintWriter err = spec.commandLine().getErr();
+        if (ImageFormat.of(output).isEmpty()) {
+            err.println("error: cannot tell the image format of '" + output + "': use one of the extensions "
+                    + ImageFormat.supported());
+            return Main.SCENE_ERROR;
+        }
+        int workers = threads > 0 ? threads : Renderer.defaultThreads();
+
+        long t0 = System.nanoTime();
+        Scene parsed;
+        try {
+            parsed = SceneParser.parse(scene);
+        } catch (SceneException e) {
+            for (SceneError error : e.errors()) {
+                err.println(error.format());
+            }
+            int n = e.errors().size();
+            err.println(n + (n == 1 ? " error" : " errors") + " in " + scene);
+            return Main.SCENE_ERROR;
+        }
+        Scene s;
+        try {
+            s = parsed.withSettings(override(parsed.settings()));
+        } catch (IllegalArgumentException e) {
+            err.println("error: " + e.getMessage());
+            return Main.SCENE_ERROR;
+        }
+        long t1 = System.nanoTime();
+        PreparedScene prepared = new PreparedScene(s);
+        long t2 = System.nanoTime();
+
+        Progress progress = new Progress(err, !quiet && System.console() != null);
+        RenderJob job = Renderer.start(prepared, workers, TileListener.NONE);
+        progress.follow(job);
+        RenderJob.Result result = job.await();
+        RenderStats stats = result.stats();
+        long t3 = System.nanoTime();
+        try {
+            ImageFiles.write(result.framebuffer(), output);
+        } catch (IOException e) {
+            err.println("error: cannot write " + output + ": " + e.getMessage());
+            return Main.FAILURE;
+        }
+        long t4 = System.nanoTime();
+        if (!quiet) {
+            RenderSettings rs = s.settings();
+            err.printf(Locale.ROOT, "image    %d x %d, depth %d, %d sample%s per pixel, %d thread%s%n",
+                    rs.width(), rs.height(), rs.depth(), rs.samples() * rs.samples(),
+                    rs.samples() == 1 ? "" : "s", stats.threads(), stats.threads() == 1 ? "" : "s");
+            err.printf(Locale.ROOT, "parse    %8.3f s%n", (t1 - t0) / 1e9);
+            err.printf(Locale.ROOT, "prepare  %8.3f s%n", (t2 - t1) / 1e9);
+            err.printf(Locale.ROOT, "render   %8.3f s%n", (t3 - t2) / 1e9);
+            err.printf(Locale.ROOT, "write    %8.3f s  %s%n", (t4 - t3) / 1e9, output);
+            err.printf(Locale.ROOT, "rays     %d (%.2f million per second, %.2f per thread)%n", stats.rays(),
+                    stats.raysPerSecond() / 1e6, stats.raysPerSecond() / 1e6 / stats.threads());
+        }
+        return Main.OK;
+    }
+
+    private RenderSettings override(RenderSettings r) {
+        if (width != null || height != null) {
+            r = r.withSize(width != null ? width : r.width(), height != null ? height : r.height());
+        }
+        if (depth != null) {
+            r = r.withDepth(depth);
+        }
+        if (samples != null) {
+            r = r.withSamples(samples);
+        }
+        return r;
+    }
+}
