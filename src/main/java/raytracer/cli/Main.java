@@ -25,27 +25,31 @@ public final class Main implements Callable<Integer> {
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENE", description = "Scene file to open in the window.")
     Path scene;
 
+    /** Set when the window was opened: the program then lives until the window closes. */
+    private boolean windowOpened;
+
     @Override
     public Integer call() {
         raytracer.ui.RaytracerWindow.open(scene);
+        windowOpened = true;
         return OK;
     }
 
     public static void main(String[] args) {
-        int code = run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true));
-        if (code != OK || args.length > 0 && !isWindow(args)) {
+        Main main = new Main();
+        int code = run(main, args, new PrintWriter(System.out, true), new PrintWriter(System.err, true));
+        if (code != OK || !main.windowOpened) {
             System.exit(code);
         }
-        // The window keeps the JVM alive; it exits when the window closes.
-    }
-
-    private static boolean isWindow(String[] args) {
-        return args.length == 1 && !args[0].startsWith("-") && !args[0].equals("render") && !args[0].equals("bench");
     }
 
     /** Runs the program with the given streams and returns its exit code (for tests). */
     public static int run(String[] args, PrintWriter out, PrintWriter err) {
-        CommandLine cl = new CommandLine(new Main());
+        return run(new Main(), args, out, err);
+    }
+
+    private static int run(Main main, String[] args, PrintWriter out, PrintWriter err) {
+        CommandLine cl = new CommandLine(main);
         cl.setOut(out);
         cl.setErr(err);
         cl.setExecutionExceptionHandler((e, commandLine, parseResult) -> {

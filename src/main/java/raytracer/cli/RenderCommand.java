@@ -53,8 +53,7 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--samples", paramLabel = "N", description = "N x N stratified samples per pixel (default: the scene's).")
     Integer samples;
 
-    @Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: one per core, ${DEFAULT-VALUE}).",
-            defaultValue = "0")
+    @Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: one per core).")
     int threads;
 
     @Option(names = "--quiet", description = "Print nothing but errors.")
