@@ -10,6 +10,7 @@ import raytracer.geometry.Hit;
 import raytracer.geometry.Intersector;
 import raytracer.geometry.Ray;
 import raytracer.geometry.Shape;
+import raytracer.geometry.ShapeList;
 import raytracer.geometry.TriangleMesh;
 
 /**
@@ -49,9 +50,9 @@ import raytracer.geometry.TriangleMesh;
 public final class Bvh implements Intersector {
 
     static final int BINS = 16;
-    static final int MAX_LEAF = 8;
+    static final int MAX_LEAF = Integer.getInteger("bvh.maxLeaf", 8);
     /** Cost of visiting a node, relative to one primitive test (pbrt's 1/8 with two box tests). */
-    private static final double TRAVERSAL_COST = 0.25;
+    private static final double TRAVERSAL_COST = Double.parseDouble(System.getProperty("bvh.trav", "0.25"));
     /** Subtrees larger than this are built as separate fork-join tasks. */
     private static final int PARALLEL_MIN = 4096;
     private static final double GAMMA3 = 3 * 0x1p-53 / (1 - 3 * 0x1p-53);
@@ -60,9 +61,11 @@ public final class Bvh implements Intersector {
     private final Shape[] shapes;
     /** Unbounded shapes, by index into {@link #shapes}. */
     private final int[] unbounded;
-    private final float[] box;
-    private final int[] link;
-    private final int[] count;
+    /**
+     * {@value #NODE} floats per node: min x, y, z, max x, y, z, then two ints stored as float bits:
+     * the first child (interior) or first entry (leaf), and the entry count (0 for interior).
+     */
+    private final float[] nodes;
     private final int nodeCount;
     private final int[] entryShape;
     private final int[] entryPrimitive;
@@ -70,6 +73,26 @@ public final class Bvh implements Intersector {
     private final TriangleMesh[] meshes;
     private final int depth;
     private final long buildNanos;
+
+    /**
+     * Largest number of bounded primitives for which the plain list is used: below it, testing
+     * every primitive costs less than traversing a hierarchy (measured, see docs/performance.md).
+     */
+    public static final int LIST_MAX_PRIMITIVES = 8;
+
+    /**
+     * The plain {@link ShapeList} when the scene has at most {@link #LIST_MAX_PRIMITIVES} bounded
+     * primitives, a hierarchy otherwise. Both give the same hits.
+     */
+    public static Intersector orPlainList(List<? extends Shape> shapes) {
+        long bounded = 0;
+        for (Shape s : shapes) {
+            if (s instanceof TriangleMesh || s.bounds(0).isBounded() || s.primitiveCount() > 1) {
+                bounded += s.primitiveCount();
+            }
+        }
+        return bounded <= LIST_MAX_PRIMITIVES ? new ShapeList(shapes) : build(shapes);
+    }
 
     /** Builds the hierarchy over {@code shapes} (indices of hits are positions in this list). */
     public static Bvh build(List<? extends Shape> shapes) {
@@ -98,37 +121,40 @@ public final class Bvh implements Intersector {
         firstEntry[shapes.length] = total;
         this.unbounded = unb.stream().mapToInt(Integer::intValue).toArray();
 
-        // Entries: boxes rounded outward to float, and centroids.
+        // Entries: (shape, primitive), and for the build one record of STRIDE floats each: the
+        // box rounded outward to float, and the entry's index.
         int n = total;
         int[] eShape = new int[n], ePrim = new int[n];
-        float[] lo = new float[3 * n], hi = new float[3 * n], cen = new float[3 * n];
+        float[] rec = new float[STRIDE * n];
         boolean[] isUnbounded = new boolean[shapes.length];
         for (int s : unbounded) {
             isUnbounded[s] = true;
         }
-        fillEntries(firstEntry, isUnbounded, eShape, ePrim, lo, hi, cen);
+        fillEntries(firstEntry, isUnbounded, eShape, ePrim, rec);
 
-        Builder b = new Builder(lo, hi, cen, n);
+        Builder b = new Builder(rec, n);
         if (n > 0) {
             b.run();
         }
         this.nodeCount = n > 0 ? b.nodes.get() : 0;
-        this.box = java.util.Arrays.copyOf(b.box, 6 * nodeCount);
-        this.link = java.util.Arrays.copyOf(b.link, nodeCount);
-        this.count = java.util.Arrays.copyOf(b.count, nodeCount);
+        this.nodes = java.util.Arrays.copyOf(b.node, NODE * nodeCount);
         this.entryShape = new int[n];
         this.entryPrimitive = new int[n];
-        int[] order = b.order;
         for (int i = 0; i < n; i++) {
-            entryShape[i] = eShape[order[i]];
-            entryPrimitive[i] = ePrim[order[i]];
+            int e = Float.floatToRawIntBits(rec[STRIDE * i + 6]);
+            entryShape[i] = eShape[e];
+            entryPrimitive[i] = ePrim[e];
         }
         this.depth = b.maxDepth.get();
         this.buildNanos = System.nanoTime() - t0;
     }
 
-    private void fillEntries(int[] firstEntry, boolean[] isUnbounded, int[] eShape, int[] ePrim,
-                             float[] lo, float[] hi, float[] cen) {
+    /** Floats per build record: min x, y, z, max x, y, z, entry index (as float bits), padding. */
+    private static final int STRIDE = 8;
+    /** Floats per node. */
+    private static final int NODE = 8;
+
+    private void fillEntries(int[] firstEntry, boolean[] isUnbounded, int[] eShape, int[] ePrim, float[] rec) {
         List<Runnable> work = new ArrayList<>();
         for (int s = 0; s < shapes.length; s++) {
             if (isUnbounded[s]) {
@@ -161,12 +187,12 @@ public final class Bvh implements Intersector {
                             bb[4] = a.max().y();
                             bb[5] = a.max().z();
                         }
+                        int o = STRIDE * e;
                         for (int d = 0; d < 3; d++) {
-                            float l = down(bb[d]), h = up(bb[3 + d]);
-                            lo[3 * e + d] = l;
-                            hi[3 * e + d] = h;
-                            cen[3 * e + d] = 0.5f * l + 0.5f * h;
+                            rec[o + d] = down(bb[d]);
+                            rec[o + 3 + d] = up(bb[3 + d]);
                         }
+                        rec[o + 6] = Float.intBitsToFloat(e);
                     }
                 });
             }
@@ -192,39 +218,32 @@ public final class Bvh implements Intersector {
 
     // ---------------------------------------------------------------- build
 
-    /** The top-down binned SAH build, writing into shared arrays from several tasks. */
+    /**
+     * The top-down binned SAH build. The records of the entries are moved as they are partitioned,
+     * so that every pass over a node's entries reads memory in order. Writes into shared arrays
+     * from several tasks: each node is written by the one task that owns it.
+     */
     private static final class Builder {
-        final float[] lo, hi, cen;
-        final int[] order;
-        final float[] box;
-        final int[] link, count;
+        final float[] rec;
+        final float[] node;
         final AtomicInteger nodes = new AtomicInteger(1);
         final AtomicInteger maxDepth = new AtomicInteger();
         final int n;
 
-        Builder(float[] lo, float[] hi, float[] cen, int n) {
-            this.lo = lo;
-            this.hi = hi;
-            this.cen = cen;
+        Builder(float[] rec, int n) {
+            this.rec = rec;
             this.n = n;
-            this.order = new int[n];
-            for (int i = 0; i < n; i++) {
-                order[i] = i;
-            }
             int capacity = Math.max(1, 2 * n - 1);
-            this.box = new float[6 * capacity];
-            this.link = new int[capacity];
-            this.count = new int[capacity];
+            this.node = new float[NODE * capacity];
         }
 
         void run() {
-            // Root bounds and centroid bounds.
             float[] b = new float[12];
             initBounds(b);
             for (int i = 0; i < n; i++) {
                 grow(b, i);
             }
-            System.arraycopy(b, 0, box, 0, 6);
+            System.arraycopy(b, 0, node, 0, 6);
             Task root = new Task(this, 0, 0, n, b, 1);
             if (n >= PARALLEL_MIN) {
                 ForkJoinPool.commonPool().invoke(root);
@@ -242,28 +261,35 @@ public final class Bvh implements Intersector {
             }
         }
 
-        /** Grows box {@code b[0..5]} and centroid box {@code b[6..11]} by entry {@code e}. */
-        void grow(float[] b, int e) {
-            int k = 3 * e;
+        /**
+         * Grows box {@code b[0..5]} and centroid box {@code b[6..11]} by record {@code i}. Centroids
+         * are kept doubled ({@code min + max}), which orders and bins them the same way.
+         */
+        void grow(float[] b, int i) {
+            int k = STRIDE * i;
+            float[] r = rec;
             for (int d = 0; d < 3; d++) {
-                b[d] = Math.min(b[d], lo[k + d]);
-                b[3 + d] = Math.max(b[3 + d], hi[k + d]);
-                b[6 + d] = Math.min(b[6 + d], cen[k + d]);
-                b[9 + d] = Math.max(b[9 + d], cen[k + d]);
+                float l = r[k + d], h = r[k + 3 + d], c = l + h;
+                b[d] = l < b[d] ? l : b[d];
+                b[3 + d] = h > b[3 + d] ? h : b[3 + d];
+                b[6 + d] = c < b[6 + d] ? c : b[6 + d];
+                b[9 + d] = c > b[9 + d] ? c : b[9 + d];
             }
         }
 
         void leaf(int node, int start, int end, int depth) {
-            link[node] = start;
-            count[node] = end - start;
-            maxDepth.accumulateAndGet(depth, Math::max);
+            this.node[NODE * node + 6] = Float.intBitsToFloat(start);
+            this.node[NODE * node + 7] = Float.intBitsToFloat(end - start);
+            if (depth > maxDepth.get()) {
+                maxDepth.accumulateAndGet(depth, Math::max);
+            }
         }
 
         /**
-         * Builds the subtree of {@code node} over {@code order[start, end)}, whose box and centroid
-         * box are {@code bounds}; may fork the right child.
+         * Builds the subtree of {@code node} over records {@code [start, end)}, whose box and
+         * centroid box are {@code bounds}; forks the larger subtrees into {@code forked}.
          */
-        void build(int node, int start, int end, float[] bounds, int depth, List<Task> forked) {
+        void build(int node, int start, int end, float[] bounds, int depth, Scratch s, List<Task> forked) {
             while (true) {
                 int size = end - start;
                 if (size <= 1) {
@@ -291,76 +317,98 @@ public final class Bvh implements Intersector {
                     initBounds(left);
                     initBounds(right);
                     for (int i = start; i < mid; i++) {
-                        grow(left, order[i]);
+                        grow(left, i);
                     }
                     for (int i = mid; i < end; i++) {
-                        grow(right, order[i]);
+                        grow(right, i);
                     }
                 } else {
-                    mid = split(start, end, bounds, axis, ext, left, right);
-                    if (mid < 0) {
+                    mid = split(start, end, bounds, axis, ext, left, right, s);
+                    if (mid < 0 && size <= MAX_LEAF) {
                         leaf(node, start, end, depth);
                         return;
                     }
+                    if (mid < 0) { // no split found among the bins (rounding): halve the range
+                        mid = start + size / 2;
+                        initBounds(left);
+                        initBounds(right);
+                        for (int i = start; i < mid; i++) {
+                            grow(left, i);
+                        }
+                        for (int i = mid; i < end; i++) {
+                            grow(right, i);
+                        }
+                    }
                 }
                 int c = nodes.getAndAdd(2);
-                link[node] = c;
-                count[node] = 0;
-                System.arraycopy(left, 0, box, 6 * c, 6);
-                System.arraycopy(right, 0, box, 6 * (c + 1), 6);
-                if (end - mid >= PARALLEL_MIN && forked != null) {
-                    Task t = new Task(this, c + 1, mid, end, right, depth + 1);
+                this.node[NODE * node + 6] = Float.intBitsToFloat(c);
+                this.node[NODE * node + 7] = 0;
+                System.arraycopy(left, 0, this.node, NODE * c, 6);
+                System.arraycopy(right, 0, this.node, NODE * (c + 1), 6);
+                // Continue with the larger side here; fork or recurse into the smaller one.
+                boolean leftLarger = mid - start >= end - mid;
+                int oStart = leftLarger ? mid : start, oEnd = leftLarger ? end : mid;
+                int oNode = leftLarger ? c + 1 : c;
+                float[] oBounds = leftLarger ? right : left;
+                if (oEnd - oStart >= PARALLEL_MIN) {
+                    Task t = new Task(this, oNode, oStart, oEnd, oBounds, depth + 1);
                     t.fork();
                     forked.add(t);
                 } else {
-                    build(c + 1, mid, end, right, depth + 1, forked);
+                    build(oNode, oStart, oEnd, oBounds, depth + 1, s, forked);
                 }
-                node = c;
-                end = mid;
-                bounds = left;
+                node = leftLarger ? c : c + 1;
+                start = leftLarger ? start : mid;
+                end = leftLarger ? mid : end;
+                bounds = leftLarger ? left : right;
                 depth++;
             }
         }
 
         /**
-         * Bins the centroids of {@code order[start, end)} along {@code axis}, picks the cheapest
-         * split by the SAH, partitions the range around it and returns its middle, with the bounds
-         * of both sides in {@code left} and {@code right}; or returns -1 when a leaf is cheaper.
+         * Bins the centroids of records {@code [start, end)} along {@code axis}, picks the cheapest
+         * split by the SAH, partitions the records around it and returns the first of the right
+         * side, with the bounds of both sides in {@code left} and {@code right}; or returns -1 when
+         * a leaf is cheaper.
          */
-        int split(int start, int end, float[] bounds, int axis, float ext, float[] left, float[] right) {
+        int split(int start, int end, float[] bounds, int axis, float ext, float[] left, float[] right, Scratch s) {
             int size = end - start;
+            int nb = size < BINS / 2 ? 2 * size : BINS;
             float cmin = bounds[6 + axis];
-            float scale = BINS * (1 - 0x1p-20f) / ext;
-            int[] binCount = new int[BINS];
-            float[] bin = new float[12 * BINS];
-            for (int i = 0; i < BINS; i++) {
+            float scale = nb * (1 - 0x1p-20f) / ext;
+            int[] binCount = s.binCount;
+            float[] bin = s.bin;
+            for (int j = 0; j < nb; j++) {
+                binCount[j] = 0;
+                int o = 12 * j;
                 for (int d = 0; d < 3; d++) {
-                    bin[12 * i + d] = Float.POSITIVE_INFINITY;
-                    bin[12 * i + 3 + d] = Float.NEGATIVE_INFINITY;
-                    bin[12 * i + 6 + d] = Float.POSITIVE_INFINITY;
-                    bin[12 * i + 9 + d] = Float.NEGATIVE_INFINITY;
+                    bin[o + d] = Float.POSITIVE_INFINITY;
+                    bin[o + 3 + d] = Float.NEGATIVE_INFINITY;
+                    bin[o + 6 + d] = Float.POSITIVE_INFINITY;
+                    bin[o + 9 + d] = Float.NEGATIVE_INFINITY;
                 }
             }
+            float[] r = rec;
             for (int i = start; i < end; i++) {
-                int e = order[i];
-                int k = 3 * e;
-                int j = binOf(cen[k + axis], cmin, scale);
+                int k = STRIDE * i;
+                int j = binOf(r[k + axis] + r[k + 3 + axis], cmin, scale, nb);
                 binCount[j]++;
                 int o = 12 * j;
                 for (int d = 0; d < 3; d++) {
-                    bin[o + d] = Math.min(bin[o + d], lo[k + d]);
-                    bin[o + 3 + d] = Math.max(bin[o + 3 + d], hi[k + d]);
-                    bin[o + 6 + d] = Math.min(bin[o + 6 + d], cen[k + d]);
-                    bin[o + 9 + d] = Math.max(bin[o + 9 + d], cen[k + d]);
+                    float l = r[k + d], h = r[k + 3 + d], c = l + h;
+                    bin[o + d] = l < bin[o + d] ? l : bin[o + d];
+                    bin[o + 3 + d] = h > bin[o + 3 + d] ? h : bin[o + 3 + d];
+                    bin[o + 6 + d] = c < bin[o + 6 + d] ? c : bin[o + 6 + d];
+                    bin[o + 9 + d] = c > bin[o + 9 + d] ? c : bin[o + 9 + d];
                 }
             }
-            // Sweep from the right: area and count of bins j..BINS-1.
-            double[] rightCost = new double[BINS];
-            float[] acc = new float[12];
+            // Sweep from the right: count times area of bins j..nb-1.
+            double[] rightCost = s.rightCost;
+            float[] acc = s.acc;
             initBounds(acc);
             int cnt = 0;
-            for (int j = BINS - 1; j > 0; j--) {
-                merge(acc, bin, 12 * j);
+            for (int j = nb - 1; j > 0; j--) {
+                mergeBox(acc, bin, 12 * j);
                 cnt += binCount[j];
                 rightCost[j] = cnt == 0 ? 0 : cnt * area(acc);
             }
@@ -368,8 +416,8 @@ public final class Bvh implements Intersector {
             cnt = 0;
             double best = Double.POSITIVE_INFINITY;
             int bestSplit = -1;
-            for (int j = 1; j < BINS; j++) {
-                merge(acc, bin, 12 * (j - 1));
+            for (int j = 1; j < nb; j++) {
+                mergeBox(acc, bin, 12 * (j - 1));
                 cnt += binCount[j - 1];
                 if (cnt == 0 || cnt == size) {
                     continue;
@@ -389,41 +437,54 @@ public final class Bvh implements Intersector {
             }
             initBounds(left);
             initBounds(right);
-            for (int j = 0; j < BINS; j++) {
+            for (int j = 0; j < nb; j++) {
                 merge(j < bestSplit ? left : right, bin, 12 * j);
             }
-            // Partition order[start, end) by bin.
+            // Partition the records by bin, swapping whole records.
             int i = start, k = end - 1;
             while (true) {
-                while (i <= k && binOf(cen[3 * order[i] + axis], cmin, scale) < bestSplit) {
+                while (i <= k && binOf(r[STRIDE * i + axis] + r[STRIDE * i + 3 + axis], cmin, scale, nb) < bestSplit) {
                     i++;
                 }
-                while (i <= k && binOf(cen[3 * order[k] + axis], cmin, scale) >= bestSplit) {
+                while (i <= k && binOf(r[STRIDE * k + axis] + r[STRIDE * k + 3 + axis], cmin, scale, nb) >= bestSplit) {
                     k--;
                 }
                 if (i >= k) {
                     break;
                 }
-                int t = order[i];
-                order[i] = order[k];
-                order[k] = t;
+                int a = STRIDE * i, b = STRIDE * k;
+                for (int q = 0; q < STRIDE; q++) {
+                    float t = r[a + q];
+                    r[a + q] = r[b + q];
+                    r[b + q] = t;
+                }
                 i++;
                 k--;
             }
             return i;
         }
 
-        private static int binOf(float c, float cmin, float scale) {
+        private static int binOf(float c, float cmin, float scale, int nb) {
             int j = (int) ((c - cmin) * scale);
-            return j < 0 ? 0 : j >= BINS ? BINS - 1 : j;
+            return j < 0 ? 0 : j >= nb ? nb - 1 : j;
         }
 
+        /** Grows box and centroid box {@code acc} by those of bin {@code bin[o..o+11]}. */
         private static void merge(float[] acc, float[] bin, int o) {
+            mergeBox(acc, bin, o);
+            for (int d = 6; d < 9; d++) {
+                float l = bin[o + d], h = bin[o + 3 + d];
+                acc[d] = l < acc[d] ? l : acc[d];
+                acc[3 + d] = h > acc[3 + d] ? h : acc[3 + d];
+            }
+        }
+
+        /** Grows box {@code acc[0..5]} by that of bin {@code bin[o..o+5]} (no NaN occurs in boxes). */
+        private static void mergeBox(float[] acc, float[] bin, int o) {
             for (int d = 0; d < 3; d++) {
-                acc[d] = Math.min(acc[d], bin[o + d]);
-                acc[3 + d] = Math.max(acc[3 + d], bin[o + 3 + d]);
-                acc[6 + d] = Math.min(acc[6 + d], bin[o + 6 + d]);
-                acc[9 + d] = Math.max(acc[9 + d], bin[o + 9 + d]);
+                float l = bin[o + d], h = bin[o + 3 + d];
+                acc[d] = l < acc[d] ? l : acc[d];
+                acc[3 + d] = h > acc[3 + d] ? h : acc[3 + d];
             }
         }
 
@@ -431,6 +492,14 @@ public final class Bvh implements Intersector {
             double x = (double) b[3] - b[0], y = (double) b[4] - b[1], z = (double) b[5] - b[2];
             return x * y + y * z + z * x;
         }
+    }
+
+    /** Per-task working arrays of the binning, reused from node to node. */
+    private static final class Scratch {
+        final int[] binCount = new int[BINS];
+        final float[] bin = new float[12 * BINS];
+        final double[] rightCost = new double[BINS];
+        final float[] acc = new float[12];
     }
 
     /** One subtree built as a fork-join task; it joins the subtrees it forks itself. */
@@ -451,9 +520,9 @@ public final class Bvh implements Intersector {
         @Override
         protected void compute() {
             List<Task> forked = new ArrayList<>();
-            b.build(node, start, end, bounds, depth, forked);
-            for (Task t : forked) {
-                t.join();
+            b.build(node, start, end, bounds, depth, new Scratch(), forked);
+            for (int i = forked.size() - 1; i >= 0; i--) {
+                forked.get(i).join();
             }
         }
     }
@@ -467,8 +536,8 @@ public final class Bvh implements Intersector {
      */
     private double enter(int node, double ox, double oy, double oz, double ix, double iy, double iz,
                          int sx, int sy, int sz, double tMax) {
-        int o = 6 * node;
-        float[] bx = box;
+        int o = NODE * node;
+        float[] bx = nodes;
         double nx = (bx[o + sx] - ox) * ix, fx = (bx[o + 3 - sx] - ox) * ix * FAR_SCALE;
         double ny = (bx[o + 1 + sy] - oy) * iy, fy = (bx[o + 4 - sy] - oy) * iy * FAR_SCALE;
         double nz = (bx[o + 2 + sz] - oz) * iz, fz = (bx[o + 5 - sz] - oz) * iz * FAR_SCALE;
@@ -509,9 +578,9 @@ public final class Bvh implements Intersector {
         int sp = 0;
         int node = 0;
         while (true) {
-            int c = count[node];
+            int c = Float.floatToRawIntBits(nodes[NODE * node + 7]);
             if (c > 0) {
-                int first = link[node];
+                int first = Float.floatToRawIntBits(nodes[NODE * node + 6]);
                 for (int i = first; i < first + c; i++) {
                     int s = entryShape[i], p = entryPrimitive[i];
                     double lim = bestShape < 0 ? best : Math.nextUp(best);
@@ -524,7 +593,7 @@ public final class Bvh implements Intersector {
                     }
                 }
             } else {
-                int l = link[node];
+                int l = Float.floatToRawIntBits(nodes[NODE * node + 6]);
                 double lim = bestShape < 0 ? best : Math.nextUp(best);
                 double tl = enter(l, ox, oy, oz, ix, iy, iz, sx, sy, sz, lim);
                 double tr = enter(l + 1, ox, oy, oz, ix, iy, iz, sx, sy, sz, lim);
@@ -573,9 +642,9 @@ public final class Bvh implements Intersector {
         int sp = 0;
         int node = 0;
         while (true) {
-            int c = count[node];
+            int c = Float.floatToRawIntBits(nodes[NODE * node + 7]);
             if (c > 0) {
-                int first = link[node];
+                int first = Float.floatToRawIntBits(nodes[NODE * node + 6]);
                 for (int i = first; i < first + c; i++) {
                     int s = entryShape[i], p = entryPrimitive[i];
                     TriangleMesh m = meshes[s];
@@ -585,7 +654,7 @@ public final class Bvh implements Intersector {
                     }
                 }
             } else {
-                int l = link[node];
+                int l = Float.floatToRawIntBits(nodes[NODE * node + 6]);
                 boolean hl = enter(l, ox, oy, oz, ix, iy, iz, sx, sy, sz, tMax) != Double.POSITIVE_INFINITY;
                 boolean hr = enter(l + 1, ox, oy, oz, ix, iy, iz, sx, sy, sz, tMax) != Double.POSITIVE_INFINITY;
                 if (hl) {
@@ -630,7 +699,7 @@ public final class Bvh implements Intersector {
 
     /** Bytes held by the hierarchy's arrays (nodes and entries; not the shapes). */
     public long memoryBytes() {
-        return 4L * box.length + 4L * link.length + 4L * count.length + 4L * entryShape.length
+        return 4L * nodes.length + 4L * entryShape.length
                 + 4L * entryPrimitive.length;
     }
 

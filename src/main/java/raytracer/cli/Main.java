@@ -14,7 +14,7 @@ import picocli.CommandLine.Parameters;
 @Command(name = "raytracer", mixinStandardHelpOptions = true, versionProvider = Main.Version.class,
         description = {"A raytracer of the reference shading model.",
                 "Without a subcommand, opens the window on SCENE (or on the bundled default scene)."},
-        subcommands = {RenderCommand.class},
+        subcommands = {RenderCommand.class, BenchCommand.class},
         footer = {"", "Exit codes: 0 success, 1 failure (I/O or internal), 2 bad usage or scene errors."})
 public final class Main implements Callable<Integer> {
 

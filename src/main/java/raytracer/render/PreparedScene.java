@@ -1,9 +1,9 @@
 package raytracer.render;
 
 import java.util.List;
+import raytracer.accel.Bvh;
 import raytracer.geometry.Intersector;
 import raytracer.geometry.Shape;
-import raytracer.geometry.ShapeList;
 import raytracer.math.Rgb;
 import raytracer.scene.Scene;
 import raytracer.scene.SceneObject;
@@ -13,7 +13,8 @@ import raytracer.shading.Material;
 /**
  * A scene turned into the flat arrays that the per-ray code reads: the intersector over all
  * shapes, the material of each shape by index, and the lights that can contribute (lights of
- * zero intensity are dropped). Built once per render; immutable and shared by all workers.
+ * zero intensity are dropped). The intersector is the plain list for a handful of primitives and a
+ * {@link Bvh} beyond ({@link Bvh#orPlainList}). Built once per render; immutable and shared by all workers.
  */
 public final class PreparedScene {
 
@@ -28,7 +29,7 @@ public final class PreparedScene {
     final int depth;
 
     public PreparedScene(Scene scene) {
-        this(scene, new ShapeList(scene.objects().stream().map(SceneObject::shape).toList()));
+        this(scene, Bvh.orPlainList(scene.objects().stream().map(SceneObject::shape).toList()));
     }
 
     /** With a given intersector over {@code scene.objects()}'s shapes, in order. */

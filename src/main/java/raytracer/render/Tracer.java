@@ -28,6 +28,13 @@ import raytracer.shading.Material;
  * material has neither diffuse nor specular response, no reflected ray where {@code ks C} is
  * black or the bound is reached.
  *
+ * <p>Smooth normals (meshes with vertex normals): {@code N} above is the interpolated shading
+ * normal, turned to the side of the geometric normal {@code g} that faces the ray. Secondary rays
+ * start on that side of the true surface (offset along {@code g}); a light that lies behind the
+ * triangle itself ({@code g.L_j <= 0}) counts as hidden even where {@code N.L_j > 0}; and a mirror
+ * direction about {@code N} that would enter the surface is replaced by the one about {@code g}.
+ * Without smooth normals {@code N = g} and these rules change nothing.
+ *
  * <p>Not thread-safe: each render worker owns one (it counts the rays it traces).
  */
 public final class Tracer {
@@ -69,7 +76,18 @@ public final class Tracer {
                 nz = -nz;
                 nd = -nd;
             }
-            Vec3 n = new Vec3(nx, ny, nz);
+            // g: the geometric normal turned against the ray; secondary rays leave by its side.
+            Vec3 g = new Vec3(nx, ny, nz);
+            boolean smooth = sp.isSmooth();
+            if (smooth) {
+                // N becomes the interpolated shading normal, turned to the side of g.
+                Vec3 sn = sp.shadingNormal();
+                double sgn = sn.dot(g) < 0 ? -1 : 1;
+                nx = sgn * sn.x();
+                ny = sgn * sn.y();
+                nz = sgn * sn.z();
+                nd = nx * dx + ny * dy + nz * dz;
+            }
             double kr = m.color().r(), kg = m.color().g(), kb = m.color().b();
             double kd = m.kd(), ks = m.ks();
 
@@ -84,8 +102,13 @@ public final class Tracer {
                     if (!(nl > 0)) {
                         continue; // the light is behind the surface: no shadow ray
                     }
+                    if (smooth && !(g.x() * ljx + g.y() * ljy + g.z() * ljz > 0)) {
+                        // Lit by the shading normal, but behind the triangle itself: a shadow
+                        // ray from here would start inside the surface and hit the mesh at once.
+                        continue;
+                    }
                     if (origin == null) {
-                        origin = RayOffset.origin(sp, n);
+                        origin = RayOffset.origin(sp, g);
                     }
                     rays++;
                     if (s.world.occluded(new Ray(origin.x(), origin.y(), origin.z(), ljx, ljy, ljz),
@@ -120,9 +143,17 @@ public final class Tracer {
             wg *= ks * kg;
             wb *= ks * kb;
             if (origin == null) {
-                origin = RayOffset.origin(sp, n);
+                origin = RayOffset.origin(sp, g);
             }
             double rx = dx - 2 * nd * nx, ry = dy - 2 * nd * ny, rz = dz - 2 * nd * nz;
+            if (smooth && !(rx * g.x() + ry * g.y() + rz * g.z() > 0)) {
+                // The mirror direction about the shading normal points into the surface: reflect
+                // about the geometric normal instead, so that the ray leaves on the side it came from.
+                double gd = g.x() * dx + g.y() * dy + g.z() * dz;
+                rx = dx - 2 * gd * g.x();
+                ry = dy - 2 * gd * g.y();
+                rz = dz - 2 * gd * g.z();
+            }
             double rl = Math.sqrt(rx * rx + ry * ry + rz * rz);
             ray = new Ray(origin.x(), origin.y(), origin.z(), rx / rl, ry / rl, rz / rl);
         }
