@@ -50,9 +50,9 @@ import raytracer.geometry.TriangleMesh;
 public final class Bvh implements Intersector {
 
     static final int BINS = 16;
-    static final int MAX_LEAF = Integer.getInteger("bvh.maxLeaf", 8);
-    /** Cost of visiting a node, relative to one primitive test (pbrt's 1/8 with two box tests). */
-    private static final double TRAVERSAL_COST = Double.parseDouble(System.getProperty("bvh.trav", "0.25"));
+    static final int MAX_LEAF = 8;
+    /** Cost of visiting a node (two box tests), relative to one primitive test; chosen by measurement. */
+    private static final double TRAVERSAL_COST = 1;
     /** Subtrees larger than this are built as separate fork-join tasks. */
     private static final int PARALLEL_MIN = 4096;
     private static final double GAMMA3 = 3 * 0x1p-53 / (1 - 3 * 0x1p-53);
@@ -552,15 +552,33 @@ public final class Bvh implements Intersector {
         return n <= f ? n : Double.POSITIVE_INFINITY;
     }
 
+    /** A traversal stack per thread: nodes to visit and the distances at which the ray enters them. */
+    private static final class Stack {
+        int[] node = new int[64];
+        double[] entry = new double[64];
+
+        Stack ensure(int depth) {
+            if (node.length < depth + 1) {
+                node = new int[depth + 1];
+                entry = new double[depth + 1];
+            }
+            return this;
+        }
+    }
+
+    private static final ThreadLocal<Stack> STACK = ThreadLocal.withInitial(Stack::new);
+
     @Override
     public Hit closestHit(Ray ray, double tMax) {
-        double best = tMax;
+        // best: nearest distance so far; lim: the bound handed to tests, one ulp beyond best once
+        // a hit is known, so that a tie at exactly best is still seen (and settled by index).
+        double best = tMax, lim = tMax;
         int bestShape = -1, bestPrim = -1;
         for (int s : unbounded) {
-            double lim = bestShape < 0 ? best : Math.nextUp(best);
             double t = shapes[s].intersect(ray, lim, 0);
             if (t < best || (t == best && bestShape >= 0 && s < bestShape)) {
                 best = t;
+                lim = Math.nextUp(t);
                 bestShape = s;
                 bestPrim = 0;
             }
@@ -570,40 +588,43 @@ public final class Bvh implements Intersector {
         }
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
         int sx = ix >= 0 ? 0 : 3, sy = iy >= 0 ? 0 : 3, sz = iz >= 0 ? 0 : 3;
-        // With a hit found, ties at its distance must still be looked at: the bound is widened by one ulp.
-        if (enter(0, ox, oy, oz, ix, iy, iz, sx, sy, sz, bestShape < 0 ? best : Math.nextUp(best)) == Double.POSITIVE_INFINITY) {
+        if (enter(0, ox, oy, oz, ix, iy, iz, sx, sy, sz, lim) == Double.POSITIVE_INFINITY) {
             return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
         }
-        int[] stack = new int[depth + 1];
+        Stack st = STACK.get().ensure(depth);
+        int[] stack = st.node;
+        double[] entry = st.entry;
+        float[] nd = nodes;
         int sp = 0;
         int node = 0;
         while (true) {
-            int c = Float.floatToRawIntBits(nodes[NODE * node + 7]);
+            int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
+            int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
             if (c > 0) {
-                int first = Float.floatToRawIntBits(nodes[NODE * node + 6]);
-                for (int i = first; i < first + c; i++) {
+                for (int i = l; i < l + c; i++) {
                     int s = entryShape[i], p = entryPrimitive[i];
-                    double lim = bestShape < 0 ? best : Math.nextUp(best);
                     TriangleMesh m = meshes[s];
                     double t = m != null ? m.intersect(ray, lim, p) : shapes[s].intersect(ray, lim, p);
                     if (t < best || (t == best && bestShape >= 0 && (s < bestShape || (s == bestShape && p < bestPrim)))) {
                         best = t;
+                        lim = Math.nextUp(t);
                         bestShape = s;
                         bestPrim = p;
                     }
                 }
             } else {
-                int l = Float.floatToRawIntBits(nodes[NODE * node + 6]);
-                double lim = bestShape < 0 ? best : Math.nextUp(best);
                 double tl = enter(l, ox, oy, oz, ix, iy, iz, sx, sy, sz, lim);
                 double tr = enter(l + 1, ox, oy, oz, ix, iy, iz, sx, sy, sz, lim);
                 if (tl != Double.POSITIVE_INFINITY) {
                     if (tr != Double.POSITIVE_INFINITY) {
+                        // Both: the nearer now, the farther later (unless a hit comes before it).
                         if (tl <= tr) {
-                            stack[sp++] = l + 1;
+                            stack[sp] = l + 1;
+                            entry[sp++] = tr;
                             node = l;
                         } else {
-                            stack[sp++] = l;
+                            stack[sp] = l;
+                            entry[sp++] = tl;
                             node = l + 1;
                         }
                     } else {
@@ -615,12 +636,14 @@ public final class Bvh implements Intersector {
                     continue;
                 }
             }
-            if (sp == 0) {
-                break;
-            }
-            node = stack[--sp];
+            // Pop the next node that the ray still enters before the nearest hit.
+            do {
+                if (sp == 0) {
+                    return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
+                }
+                node = stack[--sp];
+            } while (!(entry[sp] < lim));
         }
-        return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
     }
 
     @Override
@@ -638,14 +661,15 @@ public final class Bvh implements Intersector {
         if (enter(0, ox, oy, oz, ix, iy, iz, sx, sy, sz, tMax) == Double.POSITIVE_INFINITY) {
             return false;
         }
-        int[] stack = new int[depth + 1];
+        int[] stack = STACK.get().ensure(depth).node;
+        float[] nd = nodes;
         int sp = 0;
         int node = 0;
         while (true) {
-            int c = Float.floatToRawIntBits(nodes[NODE * node + 7]);
+            int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
+            int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
             if (c > 0) {
-                int first = Float.floatToRawIntBits(nodes[NODE * node + 6]);
-                for (int i = first; i < first + c; i++) {
+                for (int i = l; i < l + c; i++) {
                     int s = entryShape[i], p = entryPrimitive[i];
                     TriangleMesh m = meshes[s];
                     double t = m != null ? m.intersect(ray, tMax, p) : shapes[s].intersect(ray, tMax, p);
@@ -654,7 +678,6 @@ public final class Bvh implements Intersector {
                     }
                 }
             } else {
-                int l = Float.floatToRawIntBits(nodes[NODE * node + 6]);
                 boolean hl = enter(l, ox, oy, oz, ix, iy, iz, sx, sy, sz, tMax) != Double.POSITIVE_INFINITY;
                 boolean hr = enter(l + 1, ox, oy, oz, ix, iy, iz, sx, sy, sz, tMax) != Double.POSITIVE_INFINITY;
                 if (hl) {
