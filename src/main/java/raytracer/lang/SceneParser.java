@@ -1,10 +1,22 @@
 package raytracer.lang;
 
+import java.io.IOException;
+import java.nio.charset.CharacterCodingException;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.List;
+import org.antlr.v4.runtime.CharStreams;
+import org.antlr.v4.runtime.CommonTokenStream;
+import org.antlr.v4.runtime.Token;
 import raytracer.scene.Scene;
 
 /**
- * Reads scene files. Stateless; safe to call from any thread.
+ * Reads scene files: lexes and parses the text with the ANTLR grammar {@code SceneLanguage.g4},
+ * then builds the scene with {@link SceneBuilder}. Every syntax and semantic error of the file is
+ * collected; if there is any, no scene is returned and a {@link SceneException} carries them all,
+ * in file order. Stateless; safe to call from any thread.
  */
 public final class SceneParser {
 
@@ -18,7 +30,25 @@ public final class SceneParser {
      * @throws SceneException with every error found; an unreadable file is one error at 1:1
      */
     public static Scene parse(Path file) throws SceneException {
-        throw new UnsupportedOperationException("not yet written");
+        String name = file.toString();
+        String source;
+        try {
+            if (Files.isDirectory(file)) {
+                throw unreadable(name, "it is a folder, not a file");
+            }
+            source = Files.readString(file);
+        } catch (NoSuchFileException e) {
+            throw unreadable(name, "file not found");
+        } catch (AccessDeniedException e) {
+            throw unreadable(name, "not readable (permission denied)");
+        } catch (CharacterCodingException e) {
+            throw unreadable(name, "not a text file in UTF-8");
+        } catch (IOException | RuntimeException e) {
+            throw unreadable(name, "not readable (" + e.getMessage() + ")");
+        }
+        Path absolute = file.toAbsolutePath();
+        Path baseDir = absolute.getParent() != null ? absolute.getParent() : absolute;
+        return parse(source, name, baseDir);
     }
 
     /**
@@ -26,8 +56,69 @@ public final class SceneParser {
      *
      * @param fileName the name errors are reported under
      * @param baseDir  folder against which relative paths are resolved
+     * @throws SceneException with every error found, in file order
      */
     public static Scene parse(String source, String fileName, Path baseDir) throws SceneException {
-        throw new UnsupportedOperationException("not yet written");
+        if (source.startsWith("\uFEFF")) {
+            source = source.substring(1); // a byte-order mark is not part of the text
+        }
+        ErrorLog log = new ErrorLog(fileName, source);
+        Scene scene;
+        try {
+            scene = build(source, fileName, baseDir, log);
+        } catch (StackOverflowError e) {
+            log.at(1, 1, 1, "the scene is nested too deeply to be read");
+            scene = null;
+        } catch (RuntimeException e) {
+            // A defect of this program, not of the file: still reported as an error, never a trace.
+            log.at(1, 1, 1, "internal error while reading the scene: " + e);
+            scene = null;
+        }
+        if (!log.isEmpty() || scene == null) {
+            if (log.isEmpty()) {
+                log.at(1, 1, 1, "internal error while reading the scene: no scene was built");
+            }
+            throw new SceneException(log.sorted());
+        }
+        return scene;
+    }
+
+    private static Scene build(String source, String fileName, Path baseDir, ErrorLog log) {
+        SyntaxErrorListener listener = new SyntaxErrorListener(log);
+        SceneLanguageLexer lexer = new SceneLanguageLexer(CharStreams.fromString(source, fileName));
+        lexer.removeErrorListeners();
+        lexer.addErrorListener(listener);
+        CommonTokenStream tokens = new CommonTokenStream(lexer);
+        tokens.fill();
+        SyntaxErrorStrategy strategy = new SyntaxErrorStrategy();
+        if (reportUnterminated(tokens.getTokens(), log)) {
+            strategy.ignoreEndOfFile();
+        }
+        SceneLanguageParser parser = new SceneLanguageParser(tokens);
+        parser.removeErrorListeners();
+        parser.addErrorListener(listener);
+        parser.setErrorHandler(strategy);
+        SceneLanguageParser.SceneContext tree = parser.scene();
+        return new SceneBuilder(log, baseDir).build(tree);
+    }
+
+    /** Reports unterminated block comments and strings; true if the end of the file was swallowed. */
+    private static boolean reportUnterminated(List<Token> tokens, ErrorLog log) {
+        boolean swallowed = false;
+        for (Token t : tokens) {
+            String text = t.getText();
+            if (t.getType() == SceneLanguageLexer.BLOCK_COMMENT && (text.length() < 4 || !text.endsWith("*/"))) {
+                log.at(t.getLine(), t.getCharPositionInLine() + 1, 2, "unterminated comment: this /* has no closing */");
+                swallowed = true;
+            } else if (t.getType() == SceneLanguageLexer.STRING && (text.length() < 2 || !text.endsWith("\""))) {
+                log.at(t, "unterminated string: no closing \" on this line");
+                swallowed = true;
+            }
+        }
+        return swallowed;
+    }
+
+    private static SceneException unreadable(String file, String why) {
+        return new SceneException(List.of(new SceneError(file, 1, 1, 1, "cannot read the scene file: " + why, null)));
     }
 }

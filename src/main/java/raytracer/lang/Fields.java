@@ -1,0 +1,345 @@
+package raytracer.lang;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.DoublePredicate;
+import java.util.stream.Collectors;
+import org.antlr.v4.runtime.Token;
+import raytracer.math.Rgb;
+import raytracer.math.Vec3;
+import raytracer.shading.Material;
+
+/**
+ * The fields of one statement's block, read by name with the type and range each must have.
+ * Unknown and repeated fields are reported when the block is read; each accessor reports what
+ * is wrong with its field at the field's value, or a missing required field at the statement's
+ * keyword, and then returns {@code null}. After reading, {@link #ok()} says whether every field
+ * was good. One per statement; not thread-safe.
+ */
+final class Fields {
+
+    /** Reads a material written as a name or as an inline block; null (reported) if it cannot. */
+    interface MaterialSource {
+        Material named(Value.NameValue name);
+
+        Material inline(Value.BlockValue block);
+    }
+
+    /** One field: its name token and its values ({@code null} for a value with a reported error). */
+    private record Field(String name, Token key, List<Value> values) {
+    }
+
+    private final String statement;
+    private final Token keyword;
+    private final ErrorLog log;
+    private final Map<String, Field> fields = new LinkedHashMap<>();
+    private boolean failed;
+
+    /**
+     * @param statement the statement's name, for messages ("sphere")
+     * @param keyword   where a missing field is reported
+     * @param allowed   the field names this statement accepts, in the order messages list them
+     */
+    Fields(String statement, Token keyword, SceneLanguageParser.BodyContext body, List<String> allowed,
+           ValueBuilder values, ErrorLog log) {
+        this.statement = statement;
+        this.keyword = keyword;
+        this.log = log;
+        for (SceneLanguageParser.FieldContext f : body.field()) {
+            Token key;
+            List<Value> vs = new ArrayList<>();
+            if (f instanceof SceneLanguageParser.MaterialNameFieldContext m) {
+                key = m.MATERIAL().getSymbol();
+                vs.add(new Value.NameValue(m.name.getText(), m.name));
+            } else {
+                SceneLanguageParser.ValueFieldContext v = (SceneLanguageParser.ValueFieldContext) f;
+                key = v.key;
+                if (allowed.contains(key.getText())) {
+                    for (SceneLanguageParser.ValueContext value : v.value()) {
+                        vs.add(values.visit(value));
+                    }
+                }
+            }
+            String name = key.getText();
+            if (!allowed.contains(name)) {
+                String hint = Keywords.suggestion(name, allowed);
+                if (hint.isEmpty()) {
+                    hint = " (" + (allowed.size() == 1 ? "its field is " : "its fields are ")
+                            + Keywords.list(allowed, "and") + ")";
+                }
+                error(key, "unknown field '" + name + "' in " + statement + hint);
+                continue;
+            }
+            Field first = fields.get(name);
+            if (first != null) {
+                error(key, "duplicate field '" + name + "' in " + statement + " (the first is at "
+                        + ErrorLog.where(first.key()) + ")");
+                continue;
+            }
+            fields.put(name, new Field(name, key, vs));
+        }
+    }
+
+    /** Whether no error was found in the block or in any field read so far. */
+    boolean ok() {
+        return !failed;
+    }
+
+    boolean has(String name) {
+        return fields.containsKey(name);
+    }
+
+    /** The name token of a field, or null when it is absent. */
+    Token key(String name) {
+        Field f = fields.get(name);
+        return f == null ? null : f.key();
+    }
+
+    /** The statement keyword. */
+    Token keyword() {
+        return keyword;
+    }
+
+    /** Reports an error under a field's name. */
+    void errorAtKey(String name, String message) {
+        error(fields.get(name).key(), message);
+    }
+
+    /** Reports an error under a field's value (its first value). */
+    void errorAtValue(String name, String message) {
+        Field f = fields.get(name);
+        Value v = f.values().isEmpty() ? null : f.values().get(0);
+        if (v == null) {
+            error(f.key(), message);
+        } else {
+            failed = true;
+            log.at(v.start(), v.stop(), message);
+        }
+    }
+
+    /** Reports an error at the statement keyword. */
+    void errorAtKeyword(String message) {
+        error(keyword, message);
+    }
+
+    /**
+     * A number field.
+     *
+     * @param orElse the default when the field is absent; null makes the field required
+     * @param valid  the range the value must be in
+     * @param rule   that range in words, after the field's name: "must be positive"
+     */
+    Double number(String name, Double orElse, DoublePredicate valid, String rule) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return orElse != null ? orElse : missing(name);
+        }
+        Value v = single(f);
+        if (v == null) {
+            return null;
+        }
+        if (!(v instanceof Value.NumberValue n)) {
+            return mismatch(name, v, "a number");
+        }
+        if (!valid.test(n.value())) {
+            return invalid(v, name + " " + rule + ", found " + n.token().getText());
+        }
+        return n.value();
+    }
+
+    /** A whole-number field in {@code [min, max]}; {@code 640}, {@code 640.} and {@code 6.4e2} are all 640. */
+    Integer integer(String name, int orElse, int min, int max) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return orElse;
+        }
+        Double d = number(name, null, x -> true, "");
+        if (d == null) {
+            return null;
+        }
+        Value v = f.values().get(0);
+        String text = ((Value.NumberValue) v).token().getText();
+        if (d != Math.rint(d)) {
+            return invalid(v, name + " must be a whole number, found " + text);
+        }
+        if (d < min || d > max) {
+            return invalid(v, name + " must lie in [" + min + ", " + max + "], found " + text);
+        }
+        return (int) (double) d;
+    }
+
+    /**
+     * A vector field.
+     *
+     * @param orElse  the default when absent; null makes the field required
+     * @param nonZero whether the zero vector is refused (directions and normals)
+     */
+    Vec3 vector(String name, Vec3 orElse, boolean nonZero) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return orElse != null ? orElse : missing(name);
+        }
+        Value v = single(f);
+        if (v == null) {
+            return null;
+        }
+        if (!(v instanceof Value.VectorValue vec)) {
+            return mismatch(name, v, "a vector <x, y, z>");
+        }
+        if (nonZero && vec.value().isZero()) {
+            return invalid(v, name + " must not be the zero vector");
+        }
+        return vec.value();
+    }
+
+    /** A required field of exactly {@code count} vectors. */
+    List<Vec3> vectors(String name, int count) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return missing(name);
+        }
+        if (f.values().size() != count) {
+            error(f.key(), name + " takes " + count + " vectors, found " + f.values().size());
+            return null;
+        }
+        List<Vec3> result = new ArrayList<>();
+        for (Value v : f.values()) {
+            if (v == null) {
+                failed = true;
+                return null;
+            }
+            if (!(v instanceof Value.VectorValue vec)) {
+                return mismatch(name, v, "a vector <x, y, z>");
+            }
+            result.add(vec.value());
+        }
+        return result;
+    }
+
+    /** A colour field (a number for a grey, rgb(r, g, b) or #rrggbb), every channel in [0, 1]. */
+    Rgb color(String name, Rgb orElse) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return orElse != null ? orElse : missing(name);
+        }
+        Value v = single(f);
+        if (v == null) {
+            return null;
+        }
+        Rgb c = color(v, name, log);
+        if (c == null) {
+            failed = true;
+        }
+        return c;
+    }
+
+    /** A material field: the name of a material defined earlier, or an inline block. */
+    Material material(String name, Material orElse, MaterialSource source) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return orElse != null ? orElse : missing(name);
+        }
+        Value v = single(f);
+        if (v == null) {
+            return null;
+        }
+        Material m;
+        if (v instanceof Value.NameValue n) {
+            m = source.named(n);
+        } else if (v instanceof Value.BlockValue b) {
+            m = source.inline(b);
+        } else {
+            return mismatch(name, v, "a material name or a block { ... }");
+        }
+        if (m == null) {
+            failed = true;
+        }
+        return m;
+    }
+
+    /**
+     * A colour from any value, every channel in [0, 1], or null (reported). Used for colour fields
+     * and for the statements whose value is a colour ({@code ambient}, {@code background}).
+     *
+     * @param what the field or statement, for messages
+     */
+    static Rgb color(Value v, String what, ErrorLog log) {
+        if (v instanceof Value.NumberValue n) {
+            if (!(n.value() >= 0 && n.value() <= 1)) {
+                log.at(n.token(), what + " must lie in [0, 1], found " + n.token().getText());
+                return null;
+            }
+            return Rgb.gray(n.value());
+        }
+        if (!(v instanceof Value.ColorValue c)) {
+            log.at(v.start(), v.stop(), what + " must be a colour (a number, rgb(r, g, b) or #rrggbb), found "
+                    + v.description());
+            return null;
+        }
+        boolean ok = true;
+        for (int i = 0; i < c.channels().size(); i++) {
+            Token t = c.channels().get(i);
+            double x = i == 0 ? c.value().r() : i == 1 ? c.value().g() : c.value().b();
+            if (!(x >= 0 && x <= 1)) {
+                log.at(t, what + " channel must lie in [0, 1], found " + t.getText());
+                ok = false;
+            }
+        }
+        return ok ? c.value() : null;
+    }
+
+    // ------------------------------------------------------------------------------ helpers
+
+    /** The one value of a field; null (reported if need be) when it has several or its value is bad. */
+    private Value single(Field f) {
+        if (f.values().size() != 1) {
+            failed = true;
+            String message = f.name() + " takes one value, found " + f.values().size();
+            Value from = null, to = null;
+            for (Value extra : f.values().subList(1, f.values().size())) {
+                if (extra != null) {
+                    from = from == null ? extra : from;
+                    to = extra;
+                }
+            }
+            if (from == null) {
+                log.at(f.key(), message);
+            } else {
+                log.at(from.start(), to.stop(), message);
+            }
+            return null;
+        }
+        Value v = f.values().get(0);
+        if (v == null) {
+            failed = true;
+        }
+        return v;
+    }
+
+    private <T> T missing(String name) {
+        error(keyword, "missing field '" + name + "' in " + statement);
+        return null;
+    }
+
+    private <T> T mismatch(String name, Value v, String expected) {
+        return invalid(v, name + " must be " + expected + ", found " + v.description());
+    }
+
+    private <T> T invalid(Value v, String message) {
+        failed = true;
+        log.at(v.start(), v.stop(), message);
+        return null;
+    }
+
+    private void error(Token at, String message) {
+        failed = true;
+        log.at(at, message);
+    }
+
+    @Override
+    public String toString() {
+        return statement + fields.keySet().stream().collect(Collectors.joining(", ", " {", "}"));
+    }
+}

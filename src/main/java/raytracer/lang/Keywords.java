@@ -1,0 +1,104 @@
+package raytracer.lang;
+
+import java.util.Collection;
+import java.util.Collections;
+import java.util.LinkedHashSet;
+import java.util.Locale;
+import java.util.Set;
+import org.antlr.v4.runtime.Vocabulary;
+
+/**
+ * The words of the language, read from the generated lexer's vocabulary (so that a statement
+ * added to the grammar is known here without further change), and spelling suggestions.
+ * Stateless; thread-safe.
+ */
+final class Keywords {
+
+    /** Keywords that are not statements. */
+    private static final Set<String> NOT_STATEMENTS = Set.of("rgb");
+
+    /** Every statement keyword. */
+    static final Set<String> STATEMENTS;
+
+    /** The token types of the statement keywords. */
+    static final Set<Integer> STATEMENT_TYPES;
+
+    static {
+        Vocabulary v = SceneLanguageLexer.VOCABULARY;
+        Set<String> words = new LinkedHashSet<>();
+        Set<Integer> types = new LinkedHashSet<>();
+        for (int type = 1; type <= v.getMaxTokenType(); type++) {
+            String literal = v.getLiteralName(type);
+            if (literal != null) {
+                String word = literal.substring(1, literal.length() - 1);
+                if (word.chars().allMatch(c -> Character.isLetter(c) || c == '_') && !NOT_STATEMENTS.contains(word)) {
+                    words.add(word);
+                    types.add(type);
+                }
+            }
+        }
+        STATEMENTS = Collections.unmodifiableSet(words);
+        STATEMENT_TYPES = Set.copyOf(types);
+    }
+
+    private Keywords() {
+    }
+
+    /** Whether a token type is the keyword that starts a statement. */
+    static boolean isStatement(int tokenType) {
+        return STATEMENT_TYPES.contains(tokenType);
+    }
+
+    /**
+     * " (did you mean 'sphere'?)" when one of {@code known} is within a small edit distance of
+     * {@code word}, otherwise "".
+     */
+    static String suggestion(String word, Collection<String> known) {
+        String best = null;
+        int bestDistance = Integer.MAX_VALUE;
+        String w = word.toLowerCase(Locale.ROOT);
+        for (String k : known) {
+            int d = distance(w, k.toLowerCase(Locale.ROOT));
+            if (d < bestDistance || (d == bestDistance && best != null && k.compareTo(best) < 0)) {
+                best = k;
+                bestDistance = d;
+            }
+        }
+        int allowed = Math.min(2, Math.max(1, word.length() / 3));
+        return best != null && bestDistance <= allowed ? " (did you mean '" + best + "'?)" : "";
+    }
+
+    /** Levenshtein distance. */
+    static int distance(String a, String b) {
+        int[] previous = new int[b.length() + 1];
+        int[] current = new int[b.length() + 1];
+        for (int j = 0; j <= b.length(); j++) {
+            previous[j] = j;
+        }
+        for (int i = 1; i <= a.length(); i++) {
+            current[0] = i;
+            for (int j = 1; j <= b.length(); j++) {
+                int substitute = previous[j - 1] + (a.charAt(i - 1) == b.charAt(j - 1) ? 0 : 1);
+                current[j] = Math.min(substitute, Math.min(previous[j], current[j - 1]) + 1);
+            }
+            int[] t = previous;
+            previous = current;
+            current = t;
+        }
+        return previous[b.length()];
+    }
+
+    /** "a, b and c" (or "a, b or c"). */
+    static String list(Collection<String> items, String conjunction) {
+        StringBuilder sb = new StringBuilder();
+        int i = 0;
+        for (String item : items) {
+            if (i > 0) {
+                sb.append(i == items.size() - 1 ? " " + conjunction + " " : ", ");
+            }
+            sb.append(item);
+            i++;
+        }
+        return sb.toString();
+    }
+}
