@@ -5,6 +5,7 @@ import java.util.stream.Collectors;
 
 /**
  * A scene file that could not be turned into a scene: carries every error found, in file order.
+ * Immutable; safe to share between threads.
  */
 public final class SceneException extends Exception {
 

@@ -25,6 +25,7 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
     };
 
     private boolean ignoreEndOfFile;
+    private RuleContext lastErrorContext;
 
     /**
      * Drop errors found at the end of the file: set after an unterminated comment or string,
@@ -67,6 +68,10 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
             return;
         }
         RuleContext context = parser.getContext();
+        if (context == lastErrorContext && context instanceof SceneLanguageParser.ValueContext) {
+            return; // one error per vector or rgb(): "<0 0 0>" misses two commas but is one mistake
+        }
+        lastErrorContext = context;
         boolean closing = expected.contains(SceneLanguageLexer.RBRACE);
         if (found.getType() == Token.EOF && closing) {
             Token brace = openBrace(context);

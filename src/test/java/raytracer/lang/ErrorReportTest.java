@@ -1,0 +1,112 @@
+package raytracer.lang;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static raytracer.lang.SceneSources.errors;
+import static raytracer.lang.SceneSources.positioned;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The whole report: every error of a file in file order, each formatted with its line and caret. */
+class ErrorReportTest {
+
+    @Test
+    void everyErrorOfAFileIsReportedInFileOrder() {
+        String source = """
+                image { width 0 }
+                sphear { radius 1 }
+                sphere { center <0, 0, 0> radius -2 $ }
+                material m { kd 2 }
+                plane { point <0, 0, 0> normal <0, 1, 0> material gold }
+                light directional { direction <0, 0, 0> intensity rgb(1, 1.5, 1) }
+                camera { fov 30
+                render { depth 3 samples 0 }
+                triangle { vertices <0, 0, 0> <1, 1, 1> <2, 2, 2> }
+                ambient 0.1
+                ambient 0.2 /* not closed
+                """;
+        // Lexer errors ($, the comment) are found first and semantic ones last: the report is in file order.
+        assertEquals(List.of(
+                        "1:15: width must lie in [1, 16384], found 0",
+                        "2:1: unknown statement 'sphear' (did you mean 'sphere'?)",
+                        "3:34: radius must be positive, found -2",
+                        "3:37: unexpected character '$'",
+                        "4:17: kd must lie in [0, 1], found 2",
+                        "5:51: unknown material 'gold'",
+                        "6:31: direction must not be the zero vector",
+                        "6:58: intensity channel must lie in [0, 1], found 1.5",
+                        "8:1: expected '}' but found 'render'",
+                        "8:26: samples must lie in [1, 64], found 0",
+                        "9:12: degenerate triangle: its vertices are collinear or coincide",
+                        "11:1: duplicate ambient statement: a scene has at most one (the first is at 10:1)",
+                        "11:13: unterminated comment: this /* has no closing */"),
+                positioned(source));
+    }
+
+    @Test
+    void aSemanticErrorIsFormattedWithItsLineAndACaretUnderTheValue() {
+        List<SceneError> e = errors("ambient 0.1\nsphere { center <0, 0, 0> radius -2 }\n");
+        assertEquals(1, e.size());
+        assertEquals("""
+                test.scene:2:34: radius must be positive, found -2
+                    sphere { center <0, 0, 0> radius -2 }
+                                                     ^^""", e.get(0).format());
+    }
+
+    @Test
+    void aCaretUnderlinesAWholeVector() {
+        assertEquals("""
+                test.scene:1:31: direction must not be the zero vector
+                    light directional { direction <0, 0, 0> }
+                                                  ^^^^^^^^^""",
+                errors("light directional { direction <0, 0, 0> }").get(0).format());
+    }
+
+    @Test
+    void aSyntaxErrorIsFormattedTheSameWay() {
+        assertEquals("""
+                test.scene:2:1: expected '}' but found 'plane'
+                    plane { point <0, 0, 0> normal <0, 1, 0> }
+                    ^^^^^""",
+                errors("sphere { center <0, 0, 0> radius 1\nplane { point <0, 0, 0> normal <0, 1, 0> }").get(0).format());
+    }
+
+    @Test
+    void tabsInTheSourceLineAreShownAsSpacesSoThatTheCaretStaysAligned() {
+        assertEquals("""
+                test.scene:1:3: unknown statement 'sphear' (did you mean 'sphere'?)
+                      sphear { }
+                      ^^^^^^""",
+                errors("\t\tsphear { }").get(0).format());
+    }
+
+    @Test
+    void theExceptionMessageIsEveryFormattedErrorOnePerLine() {
+        SceneException e = assertThrows(SceneException.class,
+                () -> SceneSources.parse("ambient 2\nbackground 3"));
+        assertEquals("""
+                test.scene:1:9: ambient must lie in [0, 1], found 2
+                    ambient 2
+                            ^
+                test.scene:2:12: background must lie in [0, 1], found 3
+                    background 3
+                               ^""", e.getMessage());
+    }
+
+    @Test
+    void aSceneNestedTooDeeplyIsOneErrorNotAStackOverflow() {
+        int levels = 200_000;
+        String source = "sphere { center <0, 0, 0> radius 1 material " + "{ kd ".repeat(levels) + "}".repeat(levels) + " }";
+        List<SceneError> e = errors(source);
+        assertEquals(1, e.size());
+        assertEquals("1:1: the scene is nested too deeply to be read", e.get(0).line() + ":" + e.get(0).column()
+                + ": " + e.get(0).message());
+    }
+
+    @Test
+    void deepButReasonableNestingIsAnOrdinaryTypeError() {
+        assertEquals(List.of("1:50: kd must be a number, found a block"),
+                positioned("sphere { center <0, 0, 0> radius 1 material { kd { kd { kd 1 } } } }"));
+    }
+}
