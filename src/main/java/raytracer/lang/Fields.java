@@ -1,9 +1,11 @@
 package raytracer.lang;
 
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import java.util.function.DoublePredicate;
 import java.util.stream.Collectors;
 import org.antlr.v4.runtime.Token;
@@ -35,6 +37,8 @@ final class Fields {
     private final Token keyword;
     private final ErrorLog log;
     private final Map<String, Field> fields = new LinkedHashMap<>();
+    /** Fields suggested for misspelt ones: if absent, they are not reported again as missing. */
+    private final Set<String> suggested = new HashSet<>();
     private boolean failed;
 
     /**
@@ -64,8 +68,11 @@ final class Fields {
             }
             String name = key.getText();
             if (!allowed.contains(name)) {
-                String hint = Keywords.suggestion(name, allowed);
-                if (hint.isEmpty()) {
+                String closest = Keywords.closest(name, allowed);
+                String hint = closest == null ? "" : " (did you mean '" + closest + "'?)";
+                if (closest != null) {
+                    suggested.add(closest);
+                } else {
                     hint = " (" + (allowed.size() == 1 ? "its field is " : "its fields are ")
                             + Keywords.list(allowed, "and") + ")";
                 }
@@ -319,7 +326,11 @@ final class Fields {
     }
 
     private <T> T missing(String name) {
-        error(keyword, "missing field '" + name + "' in " + statement);
+        if (suggested.contains(name)) {
+            failed = true; // the misspelt field is already reported with this name as the suggestion
+        } else {
+            error(keyword, "missing field '" + name + "' in " + statement);
+        }
         return null;
     }
 

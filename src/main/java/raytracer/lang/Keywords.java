@@ -54,6 +54,15 @@ final class Keywords {
      * {@code word}, otherwise "".
      */
     static String suggestion(String word, Collection<String> known) {
+        String best = closest(word, known);
+        return best == null ? "" : " (did you mean '" + best + "'?)";
+    }
+
+    /**
+     * The word of {@code known} nearest to {@code word} (ignoring case) if it is within one edit
+     * for words of up to five letters and two edits for longer ones, otherwise null.
+     */
+    static String closest(String word, Collection<String> known) {
         String best = null;
         int bestDistance = Integer.MAX_VALUE;
         String w = word.toLowerCase(Locale.ROOT);
@@ -64,8 +73,8 @@ final class Keywords {
                 bestDistance = d;
             }
         }
-        int allowed = Math.min(2, Math.max(1, word.length() / 3));
-        return best != null && bestDistance <= allowed ? " (did you mean '" + best + "'?)" : "";
+        int allowed = word.length() <= 5 ? 1 : 2;
+        return best != null && bestDistance <= allowed ? best : null;
     }
 
     /**

@@ -51,6 +51,8 @@ class SceneErrorsTest {
                 error("[[fog]] 0.5", "unknown statement 'fog'"),
                 error("[[ligth]] directional { direction <0, 1, 0> }", "unknown statement 'ligth' (did you mean 'light'?)"),
                 error(S + "[[radiu]] 2 }", "unknown field 'radiu' in sphere (did you mean 'radius'?)"),
+                // the suggested field is not reported again as missing
+                error("sphere { [[centre]] <2, 0, -3> radius 0.5 }", "unknown field 'centre' in sphere (did you mean 'center'?)"),
                 error(S + "[[kd]] 0.5 }", "unknown field 'kd' in sphere (its fields are center, radius and material)"),
                 error("material m { [[colour]] 0.5 }", "unknown field 'colour' in material (did you mean 'color'?)"),
                 error(S + "material { [[shine]] 3 } }", "unknown field 'shine' in material (its fields are color, kd, ks and n)"),
@@ -233,6 +235,13 @@ class SceneErrorsTest {
                         "2:1: duplicate image statement: a scene has at most one (the first is at 1:1)",
                         "2:15: width must lie in [1, 16384], found 0"),
                 positioned("image { width 10 }\nimage { width 0 }"));
+    }
+
+    @Test
+    void aMisspeltFieldDoesNotHideAnotherMissingField() {
+        assertEquals(List.of("1:1: missing field 'radius' in sphere",
+                        "1:10: unknown field 'centre' in sphere (did you mean 'center'?)"),
+                positioned("sphere { centre <2, 0, -3> }"));
     }
 
     @Test
