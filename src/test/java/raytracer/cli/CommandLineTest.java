@@ -1,0 +1,127 @@
+package raytracer.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
+import raytracer.image.ImageFiles;
+import raytracer.lang.SceneParser;
+import raytracer.render.Renderer;
+import raytracer.scene.Scene;
+
+/** The program run end to end, as a user runs it, on the scenes of the repository. */
+class CommandLineTest {
+
+    @TempDir
+    Path dir;
+
+    record Run(int code, String out, String err) {
+    }
+
+    private static Run run(String... args) {
+        StringWriter out = new StringWriter(), err = new StringWriter();
+        int code = Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    static Stream<Path> scenes() throws IOException {
+        try (Stream<Path> s = Files.walk(Path.of("scenes"))) {
+            return s.filter(p -> p.toString().endsWith(".scene")).sorted().toList().stream();
+        }
+    }
+
+    @Test
+    void renderWritesTheImageTheRendererComputesAndReportsItsFigures() throws Exception {
+        Path out = dir.resolve("sphere.png");
+        Run r = run("render", "scenes/sphere.scene", "-o", out.toString(), "--width", "64", "--height", "48",
+                "--threads", "2");
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.err().contains("64 x 48"), r.err());
+        for (String word : new String[] {"parse", "prepare", "render", "rays", "per second"}) {
+            assertTrue(r.err().contains(word), "missing '" + word + "' in: " + r.err());
+        }
+        Scene scene = SceneParser.parse(Path.of("scenes/sphere.scene"));
+        Scene small = scene.withSettings(scene.settings().withSize(64, 48));
+        BufferedImage expected = ImageFiles.toImage(Renderer.render(small, 1).framebuffer());
+        BufferedImage got = ImageIO.read(out.toFile());
+        for (int y = 0; y < 48; y++) {
+            for (int x = 0; x < 64; x++) {
+                assertEquals(expected.getRGB(x, y), got.getRGB(x, y), "pixel " + x + "," + y);
+            }
+        }
+    }
+
+    @Test
+    void ppmOutputAndDepthOption() throws IOException {
+        Path out = dir.resolve("m.ppm");
+        Run r = run("render", "scenes/mirrors.scene", "-o", out.toString(), "--width", "40", "--height", "30",
+                "--depth", "0");
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.err().contains("depth 0"), r.err());
+        assertEquals('6', Files.readAllBytes(out)[1]);
+    }
+
+    @Test
+    void aSceneErrorExitsWith2AndListsEveryErrorWithItsPosition() throws IOException {
+        Path bad = dir.resolve("bad.scene");
+        Files.writeString(bad, "sphere { center <0, 0, 0>  radius -1 }\nsphear { }\n");
+        Path out = dir.resolve("never.png");
+        Run r = run("render", bad.toString(), "-o", out.toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains(bad + ":1:"), r.err());
+        assertTrue(r.err().contains(bad + ":2:1:"), r.err());
+        assertTrue(r.err().contains("^"), r.err());
+        assertTrue(!r.err().contains("Exception") && !r.err().contains("\tat "), "no stack trace: " + r.err());
+        assertTrue(Files.notExists(out));
+    }
+
+    @Test
+    void aMissingSceneFileIsASceneError() {
+        Run r = run("render", dir.resolve("nope.scene").toString(), "-o", dir.resolve("x.png").toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("nope.scene:1:1:"), r.err());
+    }
+
+    @Test
+    void anUnknownOutputFormatIsRefusedBeforeRendering() {
+        Run r = run("render", "scenes/sphere.scene", "-o", dir.resolve("x.gif").toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("png, ppm"), r.err());
+    }
+
+    @Test
+    void helpDocumentsEveryOption() {
+        Run r = run("render", "--help");
+        assertEquals(0, r.code());
+        for (String option : new String[] {"--output", "--width", "--height", "--depth", "--threads", "--samples"}) {
+            assertTrue(r.out().contains(option), "help lacks " + option);
+        }
+    }
+
+    @Test
+    void badUsageExitsWith2() {
+        assertEquals(2, run("render", "scenes/sphere.scene").code()); // no -o
+        assertEquals(2, run("render", "scenes/sphere.scene", "-o", "x.png", "--width", "0").code());
+    }
+
+    @ParameterizedTest
+    @MethodSource("scenes")
+    void everySceneParsesAndRendersWithoutError(Path scene) throws Exception {
+        Scene s = SceneParser.parse(scene);
+        Scene small = s.withSettings(s.settings().withSize(48, 36));
+        var result = Renderer.render(small, 2);
+        assertTrue(result.stats().completed());
+        assertEquals(0, result.framebuffer().nonFiniteCount());
+    }
+}
