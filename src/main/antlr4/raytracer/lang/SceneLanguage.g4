@@ -30,6 +30,7 @@ statement
     | SPHERE body                   # sphereStatement
     | PLANE body                    # planeStatement
     | TRIANGLE body                 # triangleStatement
+    | MESH body                     # meshStatement
     // A misspelt keyword: parsed here so that the builder can name it and the parser does not
     // lose its way in the block that follows.
     | name=IDENT (value | IDENT)*   # unknownStatement
@@ -65,6 +66,7 @@ MATERIAL   : 'material' ;
 SPHERE     : 'sphere' ;
 PLANE      : 'plane' ;
 TRIANGLE   : 'triangle' ;
+MESH       : 'mesh' ;
 RGB        : 'rgb' ;
 
 LBRACE : '{' ;

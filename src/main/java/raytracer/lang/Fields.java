@@ -225,6 +225,49 @@ final class Fields {
         return result;
     }
 
+    /** A string field; {@code orElse} when absent (null makes the field required). */
+    String string(String name, String orElse) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return orElse != null ? orElse : missing(name);
+        }
+        Value v = single(f);
+        if (v == null) {
+            return null;
+        }
+        if (!(v instanceof Value.StringValue str)) {
+            return mismatch(name, v, "a string \"...\"");
+        }
+        return str.value();
+    }
+
+    /**
+     * A scale field: one number for a uniform scale, or a vector of one factor per axis; no factor
+     * may be zero. {@code <1, 1, 1>} when absent.
+     */
+    Vec3 scale(String name) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return new Vec3(1, 1, 1);
+        }
+        Value v = single(f);
+        if (v == null) {
+            return null;
+        }
+        Vec3 s;
+        if (v instanceof Value.NumberValue n) {
+            s = new Vec3(n.value(), n.value(), n.value());
+        } else if (v instanceof Value.VectorValue vec) {
+            s = vec.value();
+        } else {
+            return mismatch(name, v, "a number or a vector <x, y, z>");
+        }
+        if (s.x() == 0 || s.y() == 0 || s.z() == 0) {
+            return invalid(v, name + " must not be zero: it would flatten the shape");
+        }
+        return s;
+    }
+
     /** A colour field (a number for a grey, rgb(r, g, b) or #rrggbb), every channel in [0, 1]. */
     Rgb color(String name, Rgb orElse) {
         Field f = fields.get(name);

@@ -16,6 +16,10 @@ import raytracer.geometry.Plane;
 import raytracer.geometry.Shape;
 import raytracer.geometry.Sphere;
 import raytracer.geometry.Triangle;
+import raytracer.geometry.TriangleMesh;
+import raytracer.math.Transform;
+import raytracer.mesh.ObjException;
+import raytracer.mesh.ObjReader;
 import raytracer.math.Rgb;
 import raytracer.math.Vec3;
 import raytracer.scene.Camera;
@@ -42,9 +46,11 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
     static final List<String> RENDER_FIELDS = List.of("depth", "samples");
     static final List<String> LIGHT_FIELDS = List.of("direction", "intensity");
     static final List<String> MATERIAL_FIELDS = List.of("color", "kd", "ks", "n");
-    static final List<String> SPHERE_FIELDS = List.of("center", "radius", "material");
-    static final List<String> PLANE_FIELDS = List.of("point", "normal", "material");
-    static final List<String> TRIANGLE_FIELDS = List.of("vertices", "material");
+    static final List<String> SPHERE_FIELDS = List.of("center", "radius", "material", "scale", "rotate", "translate");
+    static final List<String> PLANE_FIELDS = List.of("point", "normal", "material", "scale", "rotate", "translate");
+    static final List<String> TRIANGLE_FIELDS = List.of("vertices", "material", "scale", "rotate", "translate");
+    static final List<String> MESH_FIELDS = List.of("file", "material", "shading", "scale", "rotate", "translate");
+    static final List<String> SHADINGS = List.of("flat", "smooth");
     static final List<String> LIGHT_KINDS = List.of("directional");
 
     /** Material fields left out take these values: white, purely diffuse ({@link Material#DEFAULT}). */
@@ -52,7 +58,7 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
 
     private final ErrorLog log;
     private final ValueBuilder values;
-    @SuppressWarnings("unused") // for statements that read files (meshes): relative paths resolve against it
+    /** Folder against which the relative paths of mesh files resolve. */
     private final Path baseDir;
 
     private int width = RenderSettings.DEFAULT_WIDTH;
@@ -302,8 +308,15 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
         Vec3 center = f.vector("center", null, false);
         Double radius = f.number("radius", null, v -> v > 0, "must be positive");
         Material m = f.material("material", MATERIAL_DEFAULTS, this);
+        Transform t = transform(f);
         if (f.ok()) {
-            add(f, "sphere", () -> new Sphere(center, radius), m);
+            double k = t.uniformScale();
+            if (Double.isNaN(k)) {
+                f.errorAtKey("scale", "a sphere can only be scaled by the same factor on every axis: "
+                        + "any other scale would make an ellipsoid, which is not a shape of this renderer");
+                return null;
+            }
+            add(f, "sphere", () -> new Sphere(t.point(center), radius * k), m);
         }
         return null;
     }
@@ -314,8 +327,9 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
         Vec3 point = f.vector("point", null, false);
         Vec3 normal = f.vector("normal", null, true);
         Material m = f.material("material", MATERIAL_DEFAULTS, this);
+        Transform t = transform(f);
         if (f.ok()) {
-            add(f, "plane", () -> new Plane(point, normal), m);
+            add(f, "plane", () -> new Plane(t.point(point), t.normal(normal)), m);
         }
         return null;
     }
@@ -328,10 +342,81 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
         if (v != null && Triangle.checkedNormal(v.get(0), v.get(1), v.get(2)) == null) {
             f.errorAtKey("vertices", "degenerate triangle: its vertices are collinear or coincide");
         }
-        if (f.ok()) {
-            add(f, "triangle", () -> new Triangle(v.get(0), v.get(1), v.get(2)), m);
+        Transform t = transform(f);
+        if (v != null && t != null && f.ok()) {
+            Vec3 a = t.point(v.get(0)), b = t.point(v.get(1)), c = t.point(v.get(2));
+            if (Triangle.checkedNormal(a, b, c) == null) {
+                if (f.has("scale")) {
+                    f.errorAtKey("scale", "the scale makes the triangle degenerate");
+                } else {
+                    f.errorAtKeyword("the transform makes the triangle degenerate");
+                }
+                return null;
+            }
+            add(f, "triangle", () -> new Triangle(a, b, c), m);
         }
         return null;
+    }
+
+    @Override
+    public Void visitMeshStatement(SceneLanguageParser.MeshStatementContext ctx) {
+        Fields f = fields(ctx.MESH(), ctx.body(), MESH_FIELDS);
+        String file = f.string("file", null);
+        Material m = f.material("material", MATERIAL_DEFAULTS, this);
+        String shading = f.string("shading", "flat");
+        if (shading != null && !SHADINGS.contains(shading)) {
+            f.errorAtValue("shading", "shading must be \"flat\" or \"smooth\", found \"" + shading + "\"");
+        }
+        Transform t = transform(f);
+        if (!f.ok()) {
+            return null;
+        }
+        if (file.isEmpty()) {
+            f.errorAtValue("file", "file must name an OBJ file");
+            return null;
+        }
+        Path path;
+        try {
+            path = baseDir.resolve(file);
+        } catch (java.nio.file.InvalidPathException e) {
+            f.errorAtValue("file", "invalid file name \"" + file + "\": " + e.getMessage());
+            return null;
+        }
+        TriangleMesh mesh;
+        try {
+            mesh = ObjReader.read(path, file, shading.equals("smooth")).mesh();
+        } catch (ObjException e) {
+            f.errorAtValue("file", "cannot load the mesh: " + e.getMessage());
+            return null;
+        }
+        boolean smoothWithoutNormals = shading.equals("smooth") && !mesh.hasNormals();
+        if (smoothWithoutNormals) {
+            f.errorAtValue("shading", "shading \"smooth\" needs vertex normals at every face corner, and "
+                    + file + " has none (or not everywhere): use shading \"flat\"");
+            return null;
+        }
+        add(f, "mesh", () -> mesh.transformed(t), m);
+        return null;
+    }
+
+    /**
+     * The transform of a shape's {@code scale}, {@code rotate} (degrees about x, then y, then z) and
+     * {@code translate} fields, applied in that order whatever the order they are written in; null
+     * (reported) when a field is bad.
+     */
+    private Transform transform(Fields f) {
+        Vec3 scale = f.scale("scale");
+        Vec3 rotate = f.vector("rotate", Vec3.ZERO, false);
+        Vec3 translate = f.vector("translate", Vec3.ZERO, false);
+        if (scale == null || rotate == null || translate == null) {
+            return null;
+        }
+        try {
+            return Transform.of(scale, rotate, translate);
+        } catch (IllegalArgumentException e) {
+            f.errorAtKeyword("invalid transform: " + e.getMessage());
+            return null;
+        }
     }
 
     @Override
