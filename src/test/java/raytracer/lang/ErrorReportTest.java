@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static raytracer.lang.SceneSources.errors;
 import static raytracer.lang.SceneSources.positioned;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
@@ -42,6 +44,33 @@ class ErrorReportTest {
                         "11:1: duplicate ambient statement: a scene has at most one (the first is at 10:1)",
                         "11:13: unterminated comment: this /* has no closing */"),
                 positioned(source));
+    }
+
+    /** The example of docs/scene-language.md, whose output the page shows. */
+    @Test
+    void theDocumentedExampleGivesTheDocumentedReport() throws Exception {
+        Path file = Path.of("src/test/resources/raytracer/lang/mistakes.scene");
+        String source = Files.readString(file);
+        SceneException e = assertThrows(SceneException.class, () -> SceneParser.parse(source, "mistakes.scene", Path.of(".")));
+        assertEquals("""
+                mistakes.scene:2:26: fov must lie strictly between 0 and 180 degrees, found 200
+                    camera { distance 6  fov 200 }
+                                             ^^^
+                mistakes.scene:3:52: intensity must lie in [0, 1], found 1.2
+                    light directional { direction <1, 1, 1>  intensity 1.2 }
+                                                                       ^^^
+                mistakes.scene:5:48: unknown material 'glod' (did you mean 'gold'?)
+                    sphere { center <0, 0, -3>  radius 1  material glod }
+                                                                   ^^^^
+                mistakes.scene:6:10: unknown field 'centre' in sphere (did you mean 'center'?)
+                    sphere { centre <2, 0, -3>  radius 0.5 }
+                             ^^^^^^
+                mistakes.scene:7:12: degenerate triangle: its vertices are collinear or coincide
+                    triangle { vertices <0, 0, 0> <1, 1, 1> <2, 2, 2> }
+                               ^^^^^^^^
+                mistakes.scene:8:8: this '{' is never closed: expected '}' before the end of the file
+                    plane  { point <0, -1, 0>  normal <0, 1, 0>
+                           ^""", e.getMessage());
     }
 
     @Test

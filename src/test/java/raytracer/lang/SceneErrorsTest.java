@@ -150,6 +150,8 @@ class SceneErrorsTest {
                 error("sphere { center <[[1e400]], 0, 0> radius 1 }", "number out of range: 1e400"),
                 error("sphere { center <0, 0, 0> radius [[-2E+999]] }", "number out of range: -2E+999"),
                 error("ambient [[1e309]]", "number out of range: 1e309"),
+                // too small to represent: reads as 0, which a radius may not be
+                error("sphere { center <0, 0, 0> radius [[1e-400]] }", "radius must be positive, found 1e-400"),
                 error("sphere { center <0, 0, 0> radius [[10px]] }", "malformed number '10px'"),
                 error("sphere { center <0, 0, 0> radius [[1e]] }", "malformed number '1e'"),
                 error("sphere { center <0, 0, [[1.2.3]]> radius 1 }", "malformed number '1.2.3'"));

@@ -205,6 +205,11 @@ class SceneParserTest {
     }
 
     @Test
+    void aGeneralCameraOnPlusZIsTheDefaultReferenceCamera() throws Exception {
+        assertEquals(Scene.DEFAULT_CAMERA, parse("camera { position <0, 0, 5> }").camera());
+    }
+
+    @Test
     void theReferenceCameraIsOnPlusZAtItsDistance() throws Exception {
         Camera c = parse("camera { fov 40 distance 7.5 }").camera();
         assertEquals(Camera.reference(7.5, 40), c);
