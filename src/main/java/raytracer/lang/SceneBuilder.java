@@ -160,6 +160,11 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
                     "camera position and look_at coincide: the camera has no view direction");
             return null;
         }
+        if (!view.isFinite()) {
+            f.errorAtValue(f.has("look_at") ? "look_at" : "position",
+                    "camera position and look_at are too far apart: their difference overflows");
+            return null;
+        }
         // The test of the Camera constructor: |forward x up| of the unit vectors.
         if (!(view.normalized().cross(up.normalized()).length() > 1e-9)) {
             if (f.has("up")) {
