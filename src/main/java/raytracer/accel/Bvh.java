@@ -2,7 +2,6 @@ package raytracer.accel;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.ForkJoinPool;
 import java.util.concurrent.RecursiveAction;
 import java.util.concurrent.atomic.AtomicInteger;
 import raytracer.geometry.Aabb;
@@ -155,53 +154,52 @@ public final class Bvh implements Intersector {
     private static final int NODE = 8;
 
     private void fillEntries(int[] firstEntry, boolean[] isUnbounded, int[] eShape, int[] ePrim, float[] rec) {
-        List<Runnable> work = new ArrayList<>();
+        // Chunks of entries, filled in parallel; the work of one entry is a method of its own so
+        // that it is compiled after a few hundred calls rather than interpreted for a whole chunk.
+        List<int[]> chunks = new ArrayList<>();
         for (int s = 0; s < shapes.length; s++) {
             if (isUnbounded[s]) {
                 continue;
             }
-            int shapeIndex = s;
             int from = firstEntry[s], prims = firstEntry[s + 1] - from;
-            int chunk = 1 << 16;
-            for (int p0 = 0; p0 < prims; p0 += chunk) {
-                int start = p0, end = Math.min(prims, p0 + chunk);
-                work.add(() -> {
-                    double[] bb = new double[6];
-                    Shape shape = shapes[shapeIndex];
-                    TriangleMesh mesh = meshes[shapeIndex];
-                    for (int p = start; p < end; p++) {
-                        int e = from + p;
-                        eShape[e] = shapeIndex;
-                        ePrim[e] = p;
-                        if (mesh != null) {
-                            mesh.bounds(p, bb, 0);
-                        } else {
-                            Aabb a = shape.bounds(p);
-                            if (!a.isBounded()) {
-                                throw new IllegalArgumentException("shape " + shapeIndex + " mixes bounded and unbounded primitives");
-                            }
-                            bb[0] = a.min().x();
-                            bb[1] = a.min().y();
-                            bb[2] = a.min().z();
-                            bb[3] = a.max().x();
-                            bb[4] = a.max().y();
-                            bb[5] = a.max().z();
-                        }
-                        int o = STRIDE * e;
-                        for (int d = 0; d < 3; d++) {
-                            rec[o + d] = down(bb[d]);
-                            rec[o + 3 + d] = up(bb[3 + d]);
-                        }
-                        rec[o + 6] = Float.intBitsToFloat(e);
-                    }
-                });
+            for (int p0 = 0; p0 < prims; p0 += FILL_CHUNK) {
+                chunks.add(new int[] {s, from, p0, Math.min(prims, p0 + FILL_CHUNK)});
             }
         }
-        if (work.size() == 1) {
-            work.get(0).run();
+        (chunks.size() > 1 ? chunks.parallelStream() : chunks.stream()).forEach(c -> {
+            double[] bb = new double[6];
+            for (int p = c[2]; p < c[3]; p++) {
+                fillEntry(c[0], c[1] + p, p, eShape, ePrim, rec, bb);
+            }
+        });
+    }
+
+    private static final int FILL_CHUNK = 8192;
+
+    private void fillEntry(int shapeIndex, int e, int p, int[] eShape, int[] ePrim, float[] rec, double[] bb) {
+        eShape[e] = shapeIndex;
+        ePrim[e] = p;
+        TriangleMesh mesh = meshes[shapeIndex];
+        if (mesh != null) {
+            mesh.bounds(p, bb, 0);
         } else {
-            work.parallelStream().forEach(Runnable::run);
+            Aabb a = shapes[shapeIndex].bounds(p);
+            if (!a.isBounded()) {
+                throw new IllegalArgumentException("shape " + shapeIndex + " mixes bounded and unbounded primitives");
+            }
+            bb[0] = a.min().x();
+            bb[1] = a.min().y();
+            bb[2] = a.min().z();
+            bb[3] = a.max().x();
+            bb[4] = a.max().y();
+            bb[5] = a.max().z();
         }
+        int o = STRIDE * e;
+        for (int d = 0; d < 3; d++) {
+            rec[o + d] = down(bb[d]);
+            rec[o + 3 + d] = up(bb[3 + d]);
+        }
+        rec[o + 6] = Float.intBitsToFloat(e);
     }
 
     /** The largest float not above {@code v}. */
@@ -245,11 +243,9 @@ public final class Bvh implements Intersector {
             }
             System.arraycopy(b, 0, node, 0, 6);
             Task root = new Task(this, 0, 0, n, b, 1);
-            if (n >= PARALLEL_MIN) {
-                ForkJoinPool.commonPool().invoke(root);
-            } else {
-                root.compute();
-            }
+            // Run by this thread, which builds one side of each split while the common pool takes
+            // the forked other sides.
+            root.invoke();
         }
 
         static void initBounds(float[] b) {
@@ -390,17 +386,7 @@ public final class Bvh implements Intersector {
             }
             float[] r = rec;
             for (int i = start; i < end; i++) {
-                int k = STRIDE * i;
-                int j = binOf(r[k + axis] + r[k + 3 + axis], cmin, scale, nb);
-                binCount[j]++;
-                int o = 12 * j;
-                for (int d = 0; d < 3; d++) {
-                    float l = r[k + d], h = r[k + 3 + d], c = l + h;
-                    bin[o + d] = l < bin[o + d] ? l : bin[o + d];
-                    bin[o + 3 + d] = h > bin[o + 3 + d] ? h : bin[o + 3 + d];
-                    bin[o + 6 + d] = c < bin[o + 6 + d] ? c : bin[o + 6 + d];
-                    bin[o + 9 + d] = c > bin[o + 9 + d] ? c : bin[o + 9 + d];
-                }
+                addToBin(i, axis, cmin, scale, nb, binCount, bin);
             }
             // Sweep from the right: count times area of bins j..nb-1.
             double[] rightCost = s.rightCost;
@@ -462,6 +448,25 @@ public final class Bvh implements Intersector {
                 k--;
             }
             return i;
+        }
+
+        /**
+         * Adds record {@code i} to its bin: count, box and centroid box. A method of its own so that
+         * it is compiled early: the first nodes, the largest, would otherwise run interpreted.
+         */
+        private void addToBin(int i, int axis, float cmin, float scale, int nb, int[] binCount, float[] bin) {
+            float[] r = rec;
+            int k = STRIDE * i;
+            int j = binOf(r[k + axis] + r[k + 3 + axis], cmin, scale, nb);
+            binCount[j]++;
+            int o = 12 * j;
+            for (int d = 0; d < 3; d++) {
+                float l = r[k + d], h = r[k + 3 + d], c = l + h;
+                bin[o + d] = l < bin[o + d] ? l : bin[o + d];
+                bin[o + 3 + d] = h > bin[o + 3 + d] ? h : bin[o + 3 + d];
+                bin[o + 6 + d] = c < bin[o + 6 + d] ? c : bin[o + 6 + d];
+                bin[o + 9 + d] = c > bin[o + 9 + d] ? c : bin[o + 9 + d];
+            }
         }
 
         private static int binOf(float c, float cmin, float scale, int nb) {
@@ -531,16 +536,18 @@ public final class Bvh implements Intersector {
 
     /**
      * Entry distance of the ray into the box of {@code node}, or {@code +inf} when it misses the
-     * box or enters it only beyond {@code tMax}. {@code sx, sy, sz} are 0 where the direction
-     * component is positive (the near slab is the box's minimum), 3 where it is negative.
+     * box or enters it only beyond {@code tMax}. {@code px, py, pz} tell where the direction
+     * component is positive or +0 (the near slab is then the box's minimum, else its maximum).
      */
     private double enter(int node, double ox, double oy, double oz, double ix, double iy, double iz,
-                         int sx, int sy, int sz, double tMax) {
+                         boolean px, boolean py, boolean pz, double tMax) {
         int o = NODE * node;
         float[] bx = nodes;
-        double nx = (bx[o + sx] - ox) * ix, fx = (bx[o + 3 - sx] - ox) * ix * FAR_SCALE;
-        double ny = (bx[o + 1 + sy] - oy) * iy, fy = (bx[o + 4 - sy] - oy) * iy * FAR_SCALE;
-        double nz = (bx[o + 2 + sz] - oz) * iz, fz = (bx[o + 5 - sz] - oz) * iz * FAR_SCALE;
+        // Six loads at fixed offsets (one bounds check), then a select per axis.
+        double x0 = bx[o], y0 = bx[o + 1], z0 = bx[o + 2], x1 = bx[o + 3], y1 = bx[o + 4], z1 = bx[o + 5];
+        double nx = ((px ? x0 : x1) - ox) * ix, fx = ((px ? x1 : x0) - ox) * ix * FAR_SCALE;
+        double ny = ((py ? y0 : y1) - oy) * iy, fy = ((py ? y1 : y0) - oy) * iy * FAR_SCALE;
+        double nz = ((pz ? z0 : z1) - oz) * iz, fz = ((pz ? z1 : z0) - oz) * iz * FAR_SCALE;
         // A NaN (the ray lies in a slab's plane, parallel to it) fails every comparison and so
         // leaves that bound open: the box counts as entered, which is the conservative answer.
         double n = nx > 0 ? nx : 0;
@@ -587,8 +594,8 @@ public final class Bvh implements Intersector {
             return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
         }
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
-        int sx = ix >= 0 ? 0 : 3, sy = iy >= 0 ? 0 : 3, sz = iz >= 0 ? 0 : 3;
-        if (enter(0, ox, oy, oz, ix, iy, iz, sx, sy, sz, lim) == Double.POSITIVE_INFINITY) {
+        boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
+        if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, lim) == Double.POSITIVE_INFINITY) {
             return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
         }
         Stack st = STACK.get().ensure(depth);
@@ -613,8 +620,8 @@ public final class Bvh implements Intersector {
                     }
                 }
             } else {
-                double tl = enter(l, ox, oy, oz, ix, iy, iz, sx, sy, sz, lim);
-                double tr = enter(l + 1, ox, oy, oz, ix, iy, iz, sx, sy, sz, lim);
+                double tl = enter(l, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
+                double tr = enter(l + 1, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
                 if (tl != Double.POSITIVE_INFINITY) {
                     if (tr != Double.POSITIVE_INFINITY) {
                         // Both: the nearer now, the farther later (unless a hit comes before it).
@@ -657,8 +664,8 @@ public final class Bvh implements Intersector {
             return false;
         }
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
-        int sx = ix >= 0 ? 0 : 3, sy = iy >= 0 ? 0 : 3, sz = iz >= 0 ? 0 : 3;
-        if (enter(0, ox, oy, oz, ix, iy, iz, sx, sy, sz, tMax) == Double.POSITIVE_INFINITY) {
+        boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
+        if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) == Double.POSITIVE_INFINITY) {
             return false;
         }
         int[] stack = STACK.get().ensure(depth).node;
@@ -678,8 +685,8 @@ public final class Bvh implements Intersector {
                     }
                 }
             } else {
-                boolean hl = enter(l, ox, oy, oz, ix, iy, iz, sx, sy, sz, tMax) != Double.POSITIVE_INFINITY;
-                boolean hr = enter(l + 1, ox, oy, oz, ix, iy, iz, sx, sy, sz, tMax) != Double.POSITIVE_INFINITY;
+                boolean hl = enter(l, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) != Double.POSITIVE_INFINITY;
+                boolean hr = enter(l + 1, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) != Double.POSITIVE_INFINITY;
                 if (hl) {
                     if (hr) {
                         stack[sp++] = l + 1;

@@ -70,10 +70,12 @@ public final class RenderCommand implements Callable<Integer> {
         int workers = threads > 0 ? threads : Renderer.defaultThreads();
 
         long t0 = System.nanoTime();
+        Warmup warmup = Warmup.start();
         Scene parsed;
         try {
             parsed = SceneParser.parse(scene);
         } catch (SceneException e) {
+            warmup.stop();
             for (SceneError error : e.errors()) {
                 err.println(error.format());
             }
@@ -88,6 +90,7 @@ public final class RenderCommand implements Callable<Integer> {
             err.println("error: " + e.getMessage());
             return Main.SCENE_ERROR;
         }
+        warmup.stop();
         long t1 = System.nanoTime();
         PreparedScene prepared = new PreparedScene(s);
         long t2 = System.nanoTime();
