@@ -11,6 +11,7 @@ import raytracer.geometry.Ray;
 import raytracer.geometry.Shape;
 import raytracer.geometry.ShapeList;
 import raytracer.geometry.TriangleMesh;
+import raytracer.geometry.Watertight;
 
 /**
  * A bounding volume hierarchy over the primitives of a scene's shapes: every bounded primitive
@@ -51,7 +52,10 @@ public final class Bvh implements Intersector {
     static final int BINS = 16;
     static final int MAX_LEAF = 8;
     /** Cost of visiting a node (two box tests), relative to one primitive test; chosen by measurement. */
-    private static final double TRAVERSAL_COST = 1;
+    private static final double TRAVERSAL_COST = 2;
+    /** Nodes of more entries than this choose their split on a sample of {@value #SAMPLES} entries. */
+    private static final int SAMPLE_ABOVE = 1 << 15;
+    private static final int SAMPLES = 1 << 13;
     /** Subtrees larger than this are built as separate fork-join tasks. */
     private static final int PARALLEL_MIN = 4096;
     private static final double GAMMA3 = 3 * 0x1p-53 / (1 - 3 * 0x1p-53);
@@ -68,6 +72,13 @@ public final class Bvh implements Intersector {
     private final int nodeCount;
     private final int[] entryShape;
     private final int[] entryPrimitive;
+    /**
+     * For each entry that is a mesh triangle, its nine vertex coordinates, in leaf order: the leaf
+     * loop reads them in sequence instead of chasing the mesh's indices to scattered vertices,
+     * which is what a ray's time goes to in a mesh of a million triangles. The values are those
+     * the mesh itself passes to {@link Watertight#intersect}, so hits are the same bit for bit.
+     */
+    private final double[] entryVertices;
     /** Meshes by shape index (null for other shapes), for a direct call in the leaf loop. */
     private final TriangleMesh[] meshes;
     private final int depth;
@@ -139,17 +150,33 @@ public final class Bvh implements Intersector {
         this.nodes = java.util.Arrays.copyOf(b.node, NODE * nodeCount);
         this.entryShape = new int[n];
         this.entryPrimitive = new int[n];
-        for (int i = 0; i < n; i++) {
-            int e = Float.floatToRawIntBits(rec[STRIDE * i + 6]);
-            entryShape[i] = eShape[e];
-            entryPrimitive[i] = ePrim[e];
-        }
+        this.entryVertices = new double[9 * n];
+        int chunks = (n + FILL_CHUNK - 1) / FILL_CHUNK;
+        java.util.stream.IntStream range = java.util.stream.IntStream.range(0, chunks);
+        (chunks > 1 ? range.parallel() : range).forEach(c -> {
+            for (int i = c * FILL_CHUNK; i < Math.min(n, (c + 1) * FILL_CHUNK); i++) {
+                orderEntry(i, rec, eShape, ePrim);
+            }
+        });
         this.depth = b.maxDepth.get();
         this.buildNanos = System.nanoTime() - t0;
     }
 
+    /** Puts the entry of build record {@code i} at leaf position {@code i}. */
+    private void orderEntry(int i, float[] rec, int[] eShape, int[] ePrim) {
+        int e = Float.floatToRawIntBits(rec[STRIDE * i + 6]);
+        int s = eShape[e], p = ePrim[e];
+        entryShape[i] = s;
+        entryPrimitive[i] = p;
+        if (meshes[s] != null) {
+            meshes[s].vertices(p, entryVertices, 9 * i);
+        }
+    }
+
     /** Floats per build record: min x, y, z, max x, y, z, entry index (as float bits), padding. */
     private static final int STRIDE = 8;
+    /** Sibling pairs a build task reserves at a time (a shared counter per pair would be contended). */
+    private static final int PAIRS_PER_BLOCK = 32;
     /** Floats per node. */
     private static final int NODE = 8;
 
@@ -231,7 +258,8 @@ public final class Bvh implements Intersector {
         Builder(float[] rec, int n) {
             this.rec = rec;
             this.n = n;
-            int capacity = Math.max(1, 2 * n - 1);
+            // A tree of n leaves has 2n - 1 nodes; each task may leave part of its last block unused.
+            int capacity = Math.max(1, 2 * n - 1) + 2 * PAIRS_PER_BLOCK * (n / PARALLEL_MIN + 2);
             this.node = new float[NODE * capacity];
         }
 
@@ -336,7 +364,7 @@ public final class Bvh implements Intersector {
                         }
                     }
                 }
-                int c = nodes.getAndAdd(2);
+                int c = s.pair(this);
                 this.node[NODE * node + 6] = Float.intBitsToFloat(c);
                 this.node[NODE * node + 7] = 0;
                 System.arraycopy(left, 0, this.node, NODE * c, 6);
@@ -385,8 +413,15 @@ public final class Bvh implements Intersector {
                 }
             }
             float[] r = rec;
-            for (int i = start; i < end; i++) {
+            // A large node is binned on an even sample of its entries: the plane the SAH picks
+            // hardly changes, and the one full pass left is the partition, which computes the
+            // exact bounds of both sides itself.
+            boolean sampled = size > SAMPLE_ABOVE;
+            int step = sampled ? size / SAMPLES : 1;
+            int binned = 0;
+            for (int i = start; i < end; i += step) {
                 addToBin(i, axis, cmin, scale, nb, binCount, bin);
+                binned++;
             }
             // Sweep from the right: count times area of bins j..nb-1.
             double[] rightCost = s.rightCost;
@@ -405,7 +440,7 @@ public final class Bvh implements Intersector {
             for (int j = 1; j < nb; j++) {
                 mergeBox(acc, bin, 12 * (j - 1));
                 cnt += binCount[j - 1];
-                if (cnt == 0 || cnt == size) {
+                if (cnt == 0 || cnt == binned) {
                     continue;
                 }
                 double cost = cnt * area(acc) + rightCost[j];
@@ -423,6 +458,9 @@ public final class Bvh implements Intersector {
             }
             initBounds(left);
             initBounds(right);
+            if (sampled) {
+                return partitionWithBounds(start, end, axis, cmin, scale, nb, bestSplit, left, right);
+            }
             for (int j = 0; j < nb; j++) {
                 merge(j < bestSplit ? left : right, bin, 12 * j);
             }
@@ -448,6 +486,39 @@ public final class Bvh implements Intersector {
                 k--;
             }
             return i;
+        }
+
+        /**
+         * Partitions records {@code [start, end)} around bin {@code split}, growing {@code left} and
+         * {@code right} by every record that goes to each side; returns the first of the right side.
+         */
+        private int partitionWithBounds(int start, int end, int axis, float cmin, float scale, int nb, int split,
+                                        float[] left, float[] right) {
+            float[] r = rec;
+            int i = start, k = end - 1;
+            while (true) {
+                while (i <= k && binOf(r[STRIDE * i + axis] + r[STRIDE * i + 3 + axis], cmin, scale, nb) < split) {
+                    grow(left, i);
+                    i++;
+                }
+                while (i <= k && binOf(r[STRIDE * k + axis] + r[STRIDE * k + 3 + axis], cmin, scale, nb) >= split) {
+                    grow(right, k);
+                    k--;
+                }
+                if (i >= k) {
+                    return i;
+                }
+                int a = STRIDE * i, b = STRIDE * k;
+                for (int q = 0; q < STRIDE; q++) {
+                    float t = r[a + q];
+                    r[a + q] = r[b + q];
+                    r[b + q] = t;
+                }
+                grow(left, i);
+                grow(right, k);
+                i++;
+                k--;
+            }
         }
 
         /**
@@ -501,6 +572,20 @@ public final class Bvh implements Intersector {
 
     /** Per-task working arrays of the binning, reused from node to node. */
     private static final class Scratch {
+        /** Node slots reserved by this task and not used yet, taken from the shared counter in blocks. */
+        int next, limit;
+
+        /** The index of a fresh pair of sibling slots. */
+        int pair(Builder b) {
+            if (next == limit) {
+                next = b.nodes.getAndAdd(2 * PAIRS_PER_BLOCK);
+                limit = next + 2 * PAIRS_PER_BLOCK;
+            }
+            int c = next;
+            next += 2;
+            return c;
+        }
+
         final int[] binCount = new int[BINS];
         final float[] bin = new float[12 * BINS];
         final double[] rightCost = new double[BINS];
@@ -559,6 +644,14 @@ public final class Bvh implements Intersector {
         return n <= f ? n : Double.POSITIVE_INFINITY;
     }
 
+    /** The mesh triangle of entry {@code i}, tested on the hierarchy's copy of its vertices. */
+    private double triangle(Ray ray, double tMax, int i) {
+        double[] v = entryVertices;
+        int k = 9 * i;
+        return Watertight.intersect(ray, tMax, v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4], v[k + 5],
+                v[k + 6], v[k + 7], v[k + 8]);
+    }
+
     /** A traversal stack per thread: nodes to visit and the distances at which the ray enters them. */
     private static final class Stack {
         int[] node = new int[64];
@@ -610,8 +703,7 @@ public final class Bvh implements Intersector {
             if (c > 0) {
                 for (int i = l; i < l + c; i++) {
                     int s = entryShape[i], p = entryPrimitive[i];
-                    TriangleMesh m = meshes[s];
-                    double t = m != null ? m.intersect(ray, lim, p) : shapes[s].intersect(ray, lim, p);
+                    double t = meshes[s] != null ? triangle(ray, lim, i) : shapes[s].intersect(ray, lim, p);
                     if (t < best || (t == best && bestShape >= 0 && (s < bestShape || (s == bestShape && p < bestPrim)))) {
                         best = t;
                         lim = Math.nextUp(t);
@@ -677,9 +769,8 @@ public final class Bvh implements Intersector {
             int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
             if (c > 0) {
                 for (int i = l; i < l + c; i++) {
-                    int s = entryShape[i], p = entryPrimitive[i];
-                    TriangleMesh m = meshes[s];
-                    double t = m != null ? m.intersect(ray, tMax, p) : shapes[s].intersect(ray, tMax, p);
+                    int s = entryShape[i];
+                    double t = meshes[s] != null ? triangle(ray, tMax, i) : shapes[s].intersect(ray, tMax, entryPrimitive[i]);
                     if (t < tMax) {
                         return true;
                     }
@@ -730,7 +821,7 @@ public final class Bvh implements Intersector {
     /** Bytes held by the hierarchy's arrays (nodes and entries; not the shapes). */
     public long memoryBytes() {
         return 4L * nodes.length + 4L * entryShape.length
-                + 4L * entryPrimitive.length;
+                + 4L * entryPrimitive.length + 8L * entryVertices.length;
     }
 
     @Override

@@ -262,6 +262,25 @@ public final class TriangleMesh implements Shape {
         }
     }
 
+    /**
+     * Writes the coordinates of the three vertices of triangle {@code primitive}, x, y, z of each in
+     * order, to {@code out[at..at+8]}: the values {@link #intersect} hands to {@link Watertight}, so
+     * that a caller keeping its own copy gets the same results bit for bit.
+     */
+    public void vertices(int primitive, double[] out, int at) {
+        int k = 3 * primitive;
+        int a = 3 * tri[k], b = 3 * tri[k + 1], c = 3 * tri[k + 2];
+        out[at] = p[a];
+        out[at + 1] = p[a + 1];
+        out[at + 2] = p[a + 2];
+        out[at + 3] = p[b];
+        out[at + 4] = p[b + 1];
+        out[at + 5] = p[b + 2];
+        out[at + 6] = p[c];
+        out[at + 7] = p[c + 1];
+        out[at + 8] = p[c + 2];
+    }
+
     /** Bounds of all vertices: min x, y, z then max x, y, z. */
     public double[] vertexBounds() {
         double[] b = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
