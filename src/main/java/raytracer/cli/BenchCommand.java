@@ -15,6 +15,8 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import raytracer.accel.Bvh;
+import raytracer.geometry.Shape;
+import raytracer.geometry.TriangleMesh;
 import raytracer.image.ImageFiles;
 import raytracer.mesh.ObjException;
 import raytracer.render.PreparedScene;
@@ -28,11 +30,13 @@ import raytracer.render.TileListener;
  * per scene. A benchmark, not a test: it asserts nothing, it measures.
  */
 @Command(name = "bench", mixinStandardHelpOptions = true,
-        description = {"Renders a fixed set of scenes and prints, for each: primitives, load time (OBJ parse),",
-                "BVH build time, render time (best of --runs), rays traced, rays per second per thread and",
-                "the peak heap in use. Scenes: spheres (1000 spheres, reflections), bunny (Stanford bunny,",
-                "69,451 triangles), bunny-1m (its subdivision, 1,111,216 triangles, or a procedural",
-                "stand-in of 999,000 when the file is absent)."},
+        description = {"Renders a fixed set of scenes at one sample per pixel and prints, for each: primitives,",
+                "load time (OBJ parse), BVH build time (first build, in the fresh JVM), rebuild time (best",
+                "of --runs builds once the code is compiled), render time (best of --runs), rays traced",
+                "(primary, shadow, reflected), rays per second per thread, the peak heap in use and the",
+                "bytes per triangle of mesh and BVH together. Scenes: spheres (1000 spheres, reflections",
+                "to depth 5), bunny (Stanford bunny, 69,451 triangles), bunny-1m (its subdivision,",
+                "1,111,216 triangles, or a procedural stand-in of 998,000 when the file is absent)."},
         footer = {"", "Exit codes: 0 success, 1 failure (I/O or internal), 2 bad usage."})
 public final class BenchCommand implements Callable<Integer> {
 
@@ -61,8 +65,9 @@ public final class BenchCommand implements Callable<Integer> {
     Path images;
 
     /** One row of the table. */
-    record Row(String scene, long primitives, double loadSeconds, double buildSeconds, double renderSeconds,
-               long rays, double raysPerSecondPerThread, int threads, double peakMiB, String note) {
+    record Row(String scene, long primitives, double loadSeconds, double buildSeconds, double rebuildSeconds,
+               double renderSeconds, long rays, double raysPerSecondPerThread, int threads, double peakMiB,
+               double bytesPerTriangle, String note) {
     }
 
     @Override
@@ -129,20 +134,37 @@ public final class BenchCommand implements Callable<Integer> {
         if (images != null) {
             ImageFiles.write(last.framebuffer(), images.resolve(name + ".png"));
         }
-        return new Row(name, primitives, loaded.loadNanos() / 1e9, build / 1e9, best.seconds(), best.rays(),
-                best.raysPerSecond() / best.threads(), best.threads(), peak, loaded.note());
+        // The first build ran in a fresh JVM, partly interpreted; rebuilds show the compiled code.
+        long rebuild = Long.MAX_VALUE;
+        double bytesPerTriangle = Double.NaN;
+        if (prepared.world() instanceof Bvh) {
+            List<Shape> shapes = BenchScenes.shapes(loaded.scene());
+            for (int i = 0; i < runs; i++) {
+                Bvh again = Bvh.build(shapes);
+                rebuild = Math.min(rebuild, again.buildNanos());
+                if (loaded.triangles() > 0) {
+                    long meshBytes = shapes.stream().filter(TriangleMesh.class::isInstance)
+                            .mapToLong(sh -> ((TriangleMesh) sh).memoryBytes()).sum();
+                    bytesPerTriangle = (double) (meshBytes + again.memoryBytes()) / loaded.triangles();
+                }
+            }
+        }
+        return new Row(name, primitives, loaded.loadNanos() / 1e9, build / 1e9,
+                rebuild == Long.MAX_VALUE ? Double.NaN : rebuild / 1e9, best.seconds(), best.rays(),
+                best.raysPerSecond() / best.threads(), best.threads(), peak, bytesPerTriangle, loaded.note());
     }
 
     private static void header(PrintWriter out) {
-        out.printf(Locale.ROOT, "%-9s %10s %8s %8s %8s %11s %13s %7s %9s  %s%n", "scene", "primitives", "load s",
-                "build s", "render s", "rays", "rays/s/thread", "threads", "peak MiB", "note");
+        out.printf(Locale.ROOT, "%-9s %10s %7s %8s %9s %8s %11s %13s %7s %8s %6s  %s%n", "scene", "primitives",
+                "load s", "build s", "rebuild s", "render s", "rays", "rays/s/thread", "threads", "peak MiB",
+                "B/tri", "note");
         out.flush();
     }
 
     private static void print(PrintWriter out, Row r) {
-        out.printf(Locale.ROOT, "%-9s %,10d %8.3f %8.3f %8.3f %,11d %,13.0f %7d %9.0f  %s%n", r.scene(), r.primitives(),
-                r.loadSeconds(), r.buildSeconds(), r.renderSeconds(), r.rays(), r.raysPerSecondPerThread(),
-                r.threads(), r.peakMiB(), r.note());
+        out.printf(Locale.ROOT, "%-9s %,10d %7.3f %8.3f %9.3f %8.3f %,11d %,13.0f %7d %8.0f %6.1f  %s%n", r.scene(),
+                r.primitives(), r.loadSeconds(), r.buildSeconds(), r.rebuildSeconds(), r.renderSeconds(), r.rays(),
+                r.raysPerSecondPerThread(), r.threads(), r.peakMiB(), r.bytesPerTriangle(), r.note());
         out.flush();
     }
 
