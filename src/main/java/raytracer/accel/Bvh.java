@@ -462,7 +462,15 @@ public final class Bvh implements Intersector {
                 return partitionWithBounds(start, end, axis, cmin, scale, nb, bestSplit, left, right);
             }
             for (int j = 0; j < nb; j++) {
-                merge(j < bestSplit ? left : right, bin, 12 * j);
+                mergeBox(j < bestSplit ? left : right, bin, 12 * j);
+            }
+            // A side's doubled centroids (min + max) lie within twice its box: bounds for choosing
+            // the next axis and binning range, a little looser than the exact centroid bounds.
+            for (int d = 0; d < 3; d++) {
+                left[6 + d] = 2 * left[d];
+                left[9 + d] = 2 * left[3 + d];
+                right[6 + d] = 2 * right[d];
+                right[9 + d] = 2 * right[3 + d];
             }
             // Partition the records by bin, swapping whole records.
             int i = start, k = end - 1;
@@ -522,7 +530,7 @@ public final class Bvh implements Intersector {
         }
 
         /**
-         * Adds record {@code i} to its bin: count, box and centroid box. A method of its own so that
+         * Adds record {@code i} to its bin: count and box. A method of its own so that
          * it is compiled early: the first nodes, the largest, would otherwise run interpreted.
          */
         private void addToBin(int i, int axis, float cmin, float scale, int nb, int[] binCount, float[] bin) {
@@ -531,28 +539,17 @@ public final class Bvh implements Intersector {
             int j = binOf(r[k + axis] + r[k + 3 + axis], cmin, scale, nb);
             binCount[j]++;
             int o = 12 * j;
+            // The box only: six updates rather than twelve (centroid bounds are derived from it).
             for (int d = 0; d < 3; d++) {
-                float l = r[k + d], h = r[k + 3 + d], c = l + h;
+                float l = r[k + d], h = r[k + 3 + d];
                 bin[o + d] = l < bin[o + d] ? l : bin[o + d];
                 bin[o + 3 + d] = h > bin[o + 3 + d] ? h : bin[o + 3 + d];
-                bin[o + 6 + d] = c < bin[o + 6 + d] ? c : bin[o + 6 + d];
-                bin[o + 9 + d] = c > bin[o + 9 + d] ? c : bin[o + 9 + d];
             }
         }
 
         private static int binOf(float c, float cmin, float scale, int nb) {
             int j = (int) ((c - cmin) * scale);
             return j < 0 ? 0 : j >= nb ? nb - 1 : j;
-        }
-
-        /** Grows box and centroid box {@code acc} by those of bin {@code bin[o..o+11]}. */
-        private static void merge(float[] acc, float[] bin, int o) {
-            mergeBox(acc, bin, o);
-            for (int d = 6; d < 9; d++) {
-                float l = bin[o + d], h = bin[o + 3 + d];
-                acc[d] = l < acc[d] ? l : acc[d];
-                acc[3 + d] = h > acc[3 + d] ? h : acc[3 + d];
-            }
         }
 
         /** Grows box {@code acc[0..5]} by that of bin {@code bin[o..o+5]} (no NaN occurs in boxes). */
