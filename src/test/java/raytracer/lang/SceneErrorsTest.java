@@ -53,7 +53,7 @@ class SceneErrorsTest {
                 error(S + "[[radiu]] 2 }", "unknown field 'radiu' in sphere (did you mean 'radius'?)"),
                 // the suggested field is not reported again as missing
                 error("sphere { [[centre]] <2, 0, -3> radius 0.5 }", "unknown field 'centre' in sphere (did you mean 'center'?)"),
-                error(S + "[[kd]] 0.5 }", "unknown field 'kd' in sphere (its fields are center, radius and material)"),
+                error(S + "[[kd]] 0.5 }", "unknown field 'kd' in sphere (its fields are center, radius, material, scale, rotate and translate)"),
                 error("material m { [[colour]] 0.5 }", "unknown field 'colour' in material (did you mean 'color'?)"),
                 error(S + "material { [[shine]] 3 } }", "unknown field 'shine' in material (its fields are color, kd, ks and n)"),
                 error("image { width 10 [[depth]] 2 }", "unknown field 'depth' in image (its fields are width and height)"),
