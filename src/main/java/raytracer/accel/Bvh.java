@@ -412,17 +412,12 @@ public final class Bvh implements Intersector {
                     bin[o + 9 + d] = Float.NEGATIVE_INFINITY;
                 }
             }
-            float[] r = rec;
             // A large node is binned on an even sample of its entries: the plane the SAH picks
             // hardly changes, and the one full pass left is the partition, which computes the
             // exact bounds of both sides itself.
             boolean sampled = size > SAMPLE_ABOVE;
             int step = sampled ? size / SAMPLES : 1;
-            int binned = 0;
-            for (int i = start; i < end; i += step) {
-                addToBin(i, axis, cmin, scale, nb, binCount, bin);
-                binned++;
-            }
+            int binned = binEntries(start, end, step, axis, cmin, scale, nb, binCount, bin);
             // Sweep from the right: count times area of bins j..nb-1.
             double[] rightCost = s.rightCost;
             float[] acc = s.acc;
@@ -472,28 +467,52 @@ public final class Bvh implements Intersector {
                 right[6 + d] = 2 * right[d];
                 right[9 + d] = 2 * right[3 + d];
             }
-            // Partition the records by bin, swapping whole records.
+            return partition(start, end, axis, cmin, scale, nb, bestSplit);
+        }
+
+        // The loops over a node's records are methods of their own: the JIT compiles a long
+        // running loop on the spot (on-stack replacement) together with the whole method around
+        // it, so small methods keep those compilations small.
+
+        /** Adds every {@code step}-th record of {@code [start, end)} to its bin; returns how many. */
+        private int binEntries(int start, int end, int step, int axis, float cmin, float scale, int nb,
+                               int[] binCount, float[] bin) {
+            int binned = 0;
+            for (int i = start; i < end; i += step) {
+                addToBin(i, axis, cmin, scale, nb, binCount, bin);
+                binned++;
+            }
+            return binned;
+        }
+
+        /** Partitions records {@code [start, end)} by bin, swapping whole records; returns the first of the right side. */
+        private int partition(int start, int end, int axis, float cmin, float scale, int nb, int split) {
+            float[] r = rec;
             int i = start, k = end - 1;
             while (true) {
-                while (i <= k && binOf(r[STRIDE * i + axis] + r[STRIDE * i + 3 + axis], cmin, scale, nb) < bestSplit) {
+                while (i <= k && binOf(r[STRIDE * i + axis] + r[STRIDE * i + 3 + axis], cmin, scale, nb) < split) {
                     i++;
                 }
-                while (i <= k && binOf(r[STRIDE * k + axis] + r[STRIDE * k + 3 + axis], cmin, scale, nb) >= bestSplit) {
+                while (i <= k && binOf(r[STRIDE * k + axis] + r[STRIDE * k + 3 + axis], cmin, scale, nb) >= split) {
                     k--;
                 }
                 if (i >= k) {
-                    break;
+                    return i;
                 }
-                int a = STRIDE * i, b = STRIDE * k;
-                for (int q = 0; q < STRIDE; q++) {
-                    float t = r[a + q];
-                    r[a + q] = r[b + q];
-                    r[b + q] = t;
-                }
+                swap(i, k);
                 i++;
                 k--;
             }
-            return i;
+        }
+
+        private void swap(int i, int k) {
+            float[] r = rec;
+            int a = STRIDE * i, b = STRIDE * k;
+            for (int q = 0; q < STRIDE; q++) {
+                float t = r[a + q];
+                r[a + q] = r[b + q];
+                r[b + q] = t;
+            }
         }
 
         /**
@@ -516,12 +535,7 @@ public final class Bvh implements Intersector {
                 if (i >= k) {
                     return i;
                 }
-                int a = STRIDE * i, b = STRIDE * k;
-                for (int q = 0; q < STRIDE; q++) {
-                    float t = r[a + q];
-                    r[a + q] = r[b + q];
-                    r[b + q] = t;
-                }
+                swap(i, k);
                 grow(left, i);
                 grow(right, k);
                 i++;

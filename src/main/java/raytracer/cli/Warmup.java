@@ -28,6 +28,9 @@ import raytracer.shading.Material;
  */
 final class Warmup implements Runnable {
 
+    /** {@code -Draytracer.warmup=false} turns it off, to measure what it saves (docs/performance.md). */
+    static final boolean ENABLED = !"false".equals(System.getProperty("raytracer.warmup"));
+
     private volatile boolean stopped;
     private final Thread thread;
 
@@ -39,7 +42,9 @@ final class Warmup implements Runnable {
 
     static Warmup start() {
         Warmup w = new Warmup();
-        if (Boolean.getBoolean("nowarmup")) { w.stopped = true; }
+        if (!ENABLED) {
+            w.stopped = true;
+        }
         w.thread.start();
         return w;
     }
