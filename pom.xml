@@ -190,7 +190,9 @@
   </build>
   <profiles>
     <!-- JMH benchmarks (src/jmh/java): mvn -B -Pjmh package -DskipTests, then
-         java -jar target/benchmarks.jar. The normal build does not need any of it. -->
+         java -jar target/jmh/benchmarks.jar. The profile builds in target/jmh, so that the
+         normal build's classes and jar never contain the benchmarks; the normal build and
+         mvn test do not need any of it. -->
     <profile>
       <id>jmh</id>
       <dependencies>
@@ -207,6 +209,7 @@
         </dependency>
       </dependencies>
       <build>
+        <directory>${project.basedir}/target/jmh</directory>
         <plugins>
           <plugin>
             <groupId>org.apache.maven.plugins</groupId>
