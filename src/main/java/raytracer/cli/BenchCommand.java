@@ -27,7 +27,8 @@ import raytracer.render.TileListener;
 
 /**
  * {@code bench}: renders the fixed scenes of {@link BenchScenes} and prints one row of figures
- * per scene. A benchmark, not a test: it asserts nothing, it measures.
+ * per scene. A benchmark, not a test: it asserts nothing, it measures. One instance per run of
+ * the command; not thread-safe.
  */
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = {"Renders a fixed set of scenes at one sample per pixel and prints, for each: primitives,",

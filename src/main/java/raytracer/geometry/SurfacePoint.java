@@ -23,7 +23,10 @@ public record SurfacePoint(Vec3 point, Vec3 normal, double magnitude, Vec3 shadi
         this(point, normal, magnitude, normal);
     }
 
-    /** Whether the shading normal differs from the geometric one (smooth normals). */
+    /**
+     * Whether the shading normal was given apart from the geometric one (smooth normals): a test
+     * of identity, which the three-argument constructor makes false.
+     */
     public boolean isSmooth() {
         return shadingNormal != normal;
     }
