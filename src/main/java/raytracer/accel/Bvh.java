@@ -25,13 +25,18 @@ import raytracer.geometry.Watertight;
  * can hand out pairs of slots from several threads at once. Per node: its box as six floats
  * (rounded outward from the doubles of the geometry, so a float box always contains the exact
  * one) and two ints: the first child (interior) or first entry (leaf), and the entry count
- * ({@code 0} for an interior node). Entries are (shape, primitive) pairs in leaf order.
+ * ({@code 0} for an interior node). Entries are (shape, primitive) pairs in leaf order; for a
+ * mesh triangle the entry also has a copy of its nine vertex coordinates, so that a leaf reads
+ * its triangles in sequence (72 bytes a triangle: see docs/performance.md for what it buys).
  *
  * <h2>Build</h2>
  * Top-down, with the surface area heuristic evaluated over {@value #BINS} bins of the centroids
- * along the axis where they spread most (Wald 2007). A node becomes a leaf when no split is
- * cheaper than testing its entries, up to {@value #MAX_LEAF} of them. Subtrees above a few
- * thousand entries are built in parallel on the common fork-join pool.
+ * along the axis where they spread most (Wald 2007); nodes of more than {@value #SAMPLE_ABOVE}
+ * entries choose their split on an even sample of them. A node becomes a leaf when no split is
+ * cheaper than testing its entries, up to {@value #MAX_LEAF} of them. Subtrees above
+ * {@value #PARALLEL_MIN} entries are built in parallel on the common fork-join pool, each task
+ * taking node slots from a shared counter in blocks (so a few slots at the ends of blocks stay
+ * unused).
  *
  * <h2>Traversal</h2>
  * At an interior node both children's boxes are tested and the nearer one (by entry distance) is
@@ -41,8 +46,10 @@ import raytracer.geometry.Watertight;
  * rounding never makes a ray miss a box it enters.
  *
  * <h2>Same answer as the plain list</h2>
- * Every primitive test is the shape's own {@link Shape#intersect}, with the same arguments as
- * {@link raytracer.geometry.ShapeList} would give it, so distances agree bit for bit. Where two
+ * Every primitive test is the shape's own {@link Shape#intersect} with the arguments that
+ * {@link raytracer.geometry.ShapeList} would give it, or, for a mesh triangle, the
+ * {@link Watertight#intersect} that the mesh's own method calls, on the same coordinates: so
+ * distances agree bit for bit. Where two
  * primitives are hit at exactly the same distance, the list keeps the first in (shape, primitive)
  * order; so does this hierarchy, by comparing those indices on ties. Hence {@link #closestHit}
  * returns exactly what the plain list returns.
@@ -809,7 +816,7 @@ public final class Bvh implements Intersector {
 
     // ---------------------------------------------------------------- figures
 
-    /** Number of nodes, interior and leaves. */
+    /** Number of node slots used, interior nodes and leaves (and the few left unused at the ends of blocks). */
     public int nodeCount() {
         return nodeCount;
     }
