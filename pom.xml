@@ -58,6 +58,11 @@
       <artifactId>rsyntaxtextarea</artifactId>
       <version>4.0.1</version>
     </dependency>
+    <dependency>
+      <groupId>org.knowm.xchart</groupId>
+      <artifactId>xchart</artifactId>
+      <version>3.8.8</version>
+    </dependency>
 
     <dependency>
       <groupId>org.junit.jupiter</groupId>

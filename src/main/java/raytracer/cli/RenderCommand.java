@@ -20,6 +20,7 @@ import raytracer.render.RenderJob;
 import raytracer.render.RenderStats;
 import raytracer.render.Renderer;
 import raytracer.render.TileListener;
+import raytracer.scene.Cutoff;
 import raytracer.scene.RenderSettings;
 import raytracer.scene.Scene;
 
@@ -52,6 +53,22 @@ public final class RenderCommand implements Callable<Integer> {
 
     @Option(names = "--samples", paramLabel = "N", description = "N x N stratified samples per pixel (default: the scene's).")
     Integer samples;
+
+    @Option(names = "--adaptive", paramLabel = "T",
+            description = {"Adaptive sampling: refine a pixel to --max-samples where its colour differs from a",
+                    "neighbour's by more than T (0 to 1 of full scale, e.g. 0.05) or where it sees other",
+                    "objects or shadows; 0 turns it off (default: the scene's)."})
+    Double adaptive;
+
+    @Option(names = "--max-samples", paramLabel = "N",
+            description = "N x N samples in a pixel that adaptive sampling refines (default: the scene's, else 4).")
+    Integer maxSamples;
+
+    @Option(names = "--cutoff", paramLabel = "auto|off|W",
+            description = {"Stop following reflections whose weight (the product of ks C along the path) falls",
+                    "below W; 'auto' derives W from the scene so that no channel loses half an 8-bit",
+                    "step; 'off' follows every path to the depth bound (default: the scene's, else auto)."})
+    String cutoff;
 
     @Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: one per core, ${DEFAULT-VALUE}).",
             defaultValue = "0")
@@ -111,6 +128,12 @@ public final class RenderCommand implements Callable<Integer> {
             err.printf(Locale.ROOT, "image    %d x %d, depth %d, %d sample%s per pixel, %d thread%s%n",
                     rs.width(), rs.height(), rs.depth(), rs.samples() * rs.samples(),
                     rs.samples() == 1 ? "" : "s", stats.threads(), stats.threads() == 1 ? "" : "s");
+            if (rs.adaptive()) {
+                err.printf(Locale.ROOT, "adaptive threshold %s, up to %d samples: %.2f camera samples per pixel%n",
+                        rs.adaptiveThreshold(), rs.maxSamples() * rs.maxSamples(),
+                        (double) job.cameraSamplesSoFar() / ((long) rs.width() * rs.height()));
+            }
+            err.printf(Locale.ROOT, "cutoff   %s%n", rs.cutoff());
             err.printf(Locale.ROOT, "parse    %8.3f s%n", (t1 - t0) / 1e9);
             err.printf(Locale.ROOT, "prepare  %8.3f s%n", (t2 - t1) / 1e9);
             err.printf(Locale.ROOT, "render   %8.3f s%n", (t3 - t2) / 1e9);
@@ -128,8 +151,13 @@ public final class RenderCommand implements Callable<Integer> {
         if (depth != null) {
             r = r.withDepth(depth);
         }
-        if (samples != null) {
-            r = r.withSamples(samples);
+        if (samples != null || adaptive != null || maxSamples != null) {
+            r = r.withSampling(samples != null ? samples : r.samples(),
+                    adaptive != null ? adaptive : r.adaptiveThreshold(),
+                    maxSamples != null ? maxSamples : r.maxSamples());
+        }
+        if (cutoff != null) {
+            r = r.withCutoff(Cutoff.parse(cutoff));
         }
         return r;
     }

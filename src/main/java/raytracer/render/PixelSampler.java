@@ -4,48 +4,87 @@ import java.util.SplittableRandom;
 import raytracer.geometry.Ray;
 
 /**
- * Computes the colour of one pixel: the ray through its centre for one sample, or the mean of
- * {@code N x N} stratified samples, each jittered inside its cell. The jitter of a pixel comes
- * from a generator seeded by the pixel's position alone, so the image is the same on every run
- * and whatever thread renders the pixel. Not thread-safe (one per worker).
+ * Computes the colour of one pixel from {@code n x n} samples: the ray through its centre for
+ * {@code n = 1}, else the mean of {@code n x n} stratified samples, each jittered inside its cell
+ * of the pixel. The jitter of a pixel comes from a generator seeded by the pixel's position (and
+ * the image width) alone, so a pixel's colour for a given {@code n} is the same on every run,
+ * whatever thread renders it and whatever else is rendered. Not thread-safe (one per worker).
  */
 final class PixelSampler {
+
+    /** The key of a pixel whose samples met different things (see {@link Tracer#pathKey()}). */
+    static final long MIXED = 0;
 
     private static final long SEED = 0x5DEECE66DL;
 
     private final PrimaryRays camera;
     private final Tracer tracer;
-    private final int samples;
     private final int width;
     private final double[] sample = new double[3];
 
-    PixelSampler(PrimaryRays camera, Tracer tracer, int samples, int width) {
+    PixelSampler(PrimaryRays camera, Tracer tracer, int width) {
         this.camera = camera;
         this.tracer = tracer;
-        this.samples = samples;
         this.width = width;
     }
 
-    void pixel(int i, int j, double[] out) {
-        if (samples == 1) {
+    /**
+     * Samples pixel {@code (i, j)} with {@code n x n} samples and writes its mean colour to
+     * {@code out[0..2]} and, in {@code out[3]}, the spread of its samples: the largest difference
+     * between two samples in one channel, on values clamped to [0, 1] as the output clamps them
+     * (0 for one sample).
+     *
+     * @return the key of what the samples met: the {@link Tracer#pathKey()} they share, or
+     *         {@link #MIXED} when they differ
+     */
+    long pixel(int i, int j, int n, double[] out) {
+        if (n == 1) {
             tracer.trace(camera.through(i + 0.5, j + 0.5), out);
-            return;
+            out[3] = 0;
+            return nonMixed(tracer.pathKey());
         }
         SplittableRandom random = new SplittableRandom(SEED ^ ((long) j * width + i) * 0x9E3779B97F4A7C15L);
         double r = 0, g = 0, b = 0;
-        double cell = 1.0 / samples;
-        for (int sy = 0; sy < samples; sy++) {
-            for (int sx = 0; sx < samples; sx++) {
+        double minR = 1, minG = 1, minB = 1, maxR = 0, maxG = 0, maxB = 0;
+        long key = 0;
+        boolean mixed = false;
+        double cell = 1.0 / n;
+        for (int sy = 0; sy < n; sy++) {
+            for (int sx = 0; sx < n; sx++) {
                 Ray ray = camera.through(i + (sx + random.nextDouble()) * cell, j + (sy + random.nextDouble()) * cell);
                 tracer.trace(ray, sample);
                 r += sample[0];
                 g += sample[1];
                 b += sample[2];
+                double cr = clamp(sample[0]), cg = clamp(sample[1]), cb = clamp(sample[2]);
+                minR = Math.min(minR, cr);
+                minG = Math.min(minG, cg);
+                minB = Math.min(minB, cb);
+                maxR = Math.max(maxR, cr);
+                maxG = Math.max(maxG, cg);
+                maxB = Math.max(maxB, cb);
+                long k = nonMixed(tracer.pathKey());
+                if (sx == 0 && sy == 0) {
+                    key = k;
+                } else if (k != key) {
+                    mixed = true;
+                }
             }
         }
-        double inv = 1.0 / (samples * samples);
+        double inv = 1.0 / (n * n);
         out[0] = r * inv;
         out[1] = g * inv;
         out[2] = b * inv;
+        out[3] = Math.max(maxR - minR, Math.max(maxG - minG, maxB - minB));
+        return mixed ? MIXED : key;
+    }
+
+    /** {@code v} clamped to [0, 1], as the output clamps it (NaN to 0, like {@link Framebuffer#toByte}). */
+    static double clamp(double v) {
+        return v > 0 ? Math.min(v, 1) : 0;
+    }
+
+    private static long nonMixed(long key) {
+        return key == MIXED ? 1 : key; // keeps MIXED for pixels whose samples differ
     }
 }

@@ -26,6 +26,11 @@ public final class PreparedScene {
     final double ar, ag, ab;
     final double bgr, bgg, bgb;
     final int depth;
+    /**
+     * The contribution cutoff: after bounce {@code b} a path stops when the largest channel of
+     * its weight is below {@code cutoffWeight[b]} (all zeros when the cutoff is off).
+     */
+    final double[] cutoffWeight;
 
     public PreparedScene(Scene scene) {
         this(scene, new ShapeList(scene.objects().stream().map(SceneObject::shape).toList()));
@@ -63,6 +68,14 @@ public final class PreparedScene {
         bgg = bg.g();
         bgb = bg.b();
         depth = scene.settings().depth();
+        double[] lightSum = new double[3];
+        for (int j = 0; j < n; j++) {
+            lightSum[0] += lr[j];
+            lightSum[1] += lg[j];
+            lightSum[2] += lb[j];
+        }
+        cutoffWeight = ContributionCutoff.thresholds(scene.settings().cutoff(), depth, materials, ar, ag, ab, lightSum,
+                bgr, bgg, bgb);
     }
 
     public Scene scene() {

@@ -29,6 +29,8 @@ public final class RenderJob {
     private final AtomicInteger tilesDone = new AtomicInteger();
     private final AtomicInteger running = new AtomicInteger();
     private final LongAdder rays = new LongAdder();
+    private final LongAdder cameraSamples = new LongAdder();
+    private final int[] samplesPerPixel;
     private final AtomicReference<Throwable> failure = new AtomicReference<>();
     private final CountDownLatch finished = new CountDownLatch(1);
     private volatile boolean cancelled;
@@ -36,6 +38,11 @@ public final class RenderJob {
     private long startNanos;
 
     RenderJob(PreparedScene scene, List<Tile> tiles, int threads, TileListener listener) {
+        this(scene, tiles, threads, listener, false);
+    }
+
+    /** @param mapSamples whether to record the camera samples of every pixel ({@link #samplesPerPixel()}) */
+    RenderJob(PreparedScene scene, List<Tile> tiles, int threads, TileListener listener, boolean mapSamples) {
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be at least 1: " + threads);
         }
@@ -45,6 +52,7 @@ public final class RenderJob {
         this.listener = listener;
         RenderSettings s = scene.scene().settings();
         this.framebuffer = new Framebuffer(s.width(), s.height());
+        this.samplesPerPixel = mapSamples ? new int[s.width() * s.height()] : null;
     }
 
     void start() {
@@ -64,9 +72,8 @@ public final class RenderJob {
         try {
             RenderSettings s = scene.scene().settings();
             Tracer tracer = new Tracer(scene);
-            PixelSampler sampler = new PixelSampler(new PrimaryRays(scene.scene().camera(), s.width(), s.height()),
-                    tracer, s.samples(), s.width());
-            double[] px = new double[3];
+            TileSampler sampler = new TileSampler(new PixelSampler(
+                    new PrimaryRays(scene.scene().camera(), s.width(), s.height()), tracer, s.width()), s);
             long counted = 0;
             while (!cancelled) {
                 int index = nextTile.getAndIncrement();
@@ -75,16 +82,10 @@ public final class RenderJob {
                 }
                 Tile tile = tiles.get(index);
                 listener.tileStarted(tile);
-                boolean complete = true;
-                for (int y = tile.y(); y < tile.y() + tile.height(); y++) {
-                    if (cancelled) {
-                        complete = false;
-                        break;
-                    }
-                    for (int x = tile.x(); x < tile.x() + tile.width(); x++) {
-                        sampler.pixel(x, y, px);
-                        framebuffer.set(x, y, px[0], px[1], px[2]);
-                    }
+                long traced = sampler.render(tile, framebuffer, () -> cancelled, samplesPerPixel);
+                boolean complete = traced >= 0;
+                if (complete) {
+                    cameraSamples.add(traced);
                 }
                 rays.add(tracer.rays() - counted);
                 counted = tracer.rays();
@@ -169,6 +170,22 @@ public final class RenderJob {
 
     public int tilesTotal() {
         return tiles.size();
+    }
+
+    /**
+     * Camera samples (primary rays) of the tiles completed so far: {@code samples^2} per pixel
+     * with uniform sampling, fewer with adaptive sampling.
+     */
+    public long cameraSamplesSoFar() {
+        return cameraSamples.sum();
+    }
+
+    /**
+     * The camera samples each pixel received, row-major, when the job was started with
+     * {@link Renderer#startMappingSamples}; otherwise null. Read it after the render ended.
+     */
+    public int[] samplesPerPixel() {
+        return samplesPerPixel;
     }
 
     /** Rays traced so far (updated as tiles end). */

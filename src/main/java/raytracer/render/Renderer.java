@@ -28,6 +28,19 @@ public final class Renderer {
         return job;
     }
 
+    /**
+     * As {@link #start(PreparedScene, int, TileListener)}, and records how many camera samples
+     * each pixel receives ({@link RenderJob#samplesPerPixel()}), to show where adaptive sampling
+     * spends its rays.
+     */
+    public static RenderJob startMappingSamples(PreparedScene scene, int threads, TileListener listener) {
+        var settings = scene.scene().settings();
+        List<Tile> tiles = TileOrder.centreOut(settings.width(), settings.height(), TileOrder.DEFAULT_TILE_SIZE);
+        RenderJob job = new RenderJob(scene, tiles, threads, listener, true);
+        job.start();
+        return job;
+    }
+
     public static RenderJob start(Scene scene, int threads, TileListener listener) {
         return start(new PreparedScene(scene), threads, listener);
     }

@@ -26,7 +26,11 @@ import raytracer.shading.Material;
  *
  * <p>Only work that can change the result is done: no shadow ray where {@code N.L <= 0} or the
  * material has neither diffuse nor specular response, no reflected ray where {@code ks C} is
- * black or the bound is reached.
+ * black or the bound is reached. The contribution cutoff (off, fixed or derived from the scene:
+ * {@link ContributionCutoff}) also ends a path whose weight has become too small to matter.
+ *
+ * <p>Each trace also leaves a {@linkplain #pathKey() key} of what its path met (the objects hit
+ * and the lights found in shadow), with which adaptive sampling tells edges from flat regions.
  *
  * <p>Not thread-safe: each render worker owns one (it counts the rays it traces).
  */
@@ -34,6 +38,7 @@ public final class Tracer {
 
     private final PreparedScene s;
     private long rays;
+    private long pathKey;
 
     public Tracer(PreparedScene scene) {
         this.s = scene;
@@ -44,13 +49,29 @@ public final class Tracer {
         return rays;
     }
 
+    /**
+     * A key of what the last {@link #trace} met: which object each ray of the path hit (or that
+     * it hit nothing) and which lights were in shadow at each hit. Two samples with different
+     * keys see different surfaces or shadows; equal keys (up to a rare hash collision) see the
+     * same ones.
+     */
+    public long pathKey() {
+        return pathKey;
+    }
+
+    private static long mix(long key, long value) {
+        return (key ^ value) * 0x9E3779B97F4A7C15L;
+    }
+
     /** The colour seen along {@code ray}, written to {@code out[0..2]}. */
     public void trace(Ray ray, double[] out) {
         double cr = 0, cg = 0, cb = 0;  // C_r accumulated
         double wr = 1, wg = 1, wb = 1;  // weight of the current path: prod of ks C
+        long key = 1;
         for (int bounce = 0; ; bounce++) {
             rays++;
             Hit hit = s.world.closestHit(ray, Double.POSITIVE_INFINITY);
+            key = mix(key, hit == null ? 0 : hit.shape() + 1L);
             if (hit == null) {
                 cr += wr * s.bgr;
                 cg += wg * s.bgg;
@@ -90,6 +111,7 @@ public final class Tracer {
                     rays++;
                     if (s.world.occluded(new Ray(origin.x(), origin.y(), origin.z(), ljx, ljy, ljz),
                             Double.POSITIVE_INFINITY)) {
+                        key = mix(key, -1L - j);
                         continue;
                     }
                     // kd (N.L_j) I_j C
@@ -119,6 +141,11 @@ public final class Tracer {
             wr *= ks * kr;
             wg *= ks * kg;
             wb *= ks * kb;
+            // Contribution cutoff: what the rest of the path could add is at most this weight times
+            // a bound on the colour a ray returns; below the threshold it cannot matter.
+            if (Math.max(wr, Math.max(wg, wb)) < s.cutoffWeight[bounce]) {
+                break;
+            }
             if (origin == null) {
                 origin = RayOffset.origin(sp, n);
             }
@@ -129,5 +156,6 @@ public final class Tracer {
         out[0] = cr;
         out[1] = cg;
         out[2] = cb;
+        pathKey = key;
     }
 }

@@ -1,0 +1,161 @@
+package raytracer.render;
+
+import java.util.function.BooleanSupplier;
+import raytracer.scene.RenderSettings;
+
+/**
+ * Renders the pixels of a tile with the sampling the settings ask for. Not thread-safe (one per
+ * worker).
+ *
+ * <p><b>Uniform sampling</b> gives every pixel {@code samples x samples} samples
+ * ({@link PixelSampler}).
+ *
+ * <p><b>Adaptive sampling</b> first gives every pixel {@code samples x samples} samples (the
+ * base), then re-renders with {@code maxSamples x maxSamples} samples each pixel that
+ * <ul>
+ *   <li>differs from one of its eight neighbours by more than the threshold in some channel
+ *       (on base colours clamped to [0, 1]: differences the output cannot show do not count),</li>
+ *   <li>or met different objects or shadows than one of them ({@link Tracer#pathKey()}: this
+ *       finds edges between surfaces of similar colour, which a colour test misses),</li>
+ *   <li>or whose own base samples differ in either way (possible when {@code samples > 1}).</li>
+ * </ul>
+ * A refined pixel is exactly the pixel of uniform {@code maxSamples} sampling; any other is
+ * exactly the pixel of uniform {@code samples} sampling.
+ *
+ * <p>The decision for a pixel depends only on the base samples of the pixel and its neighbours,
+ * which depend only on their positions. A tile therefore computes the base of a one-pixel ring
+ * around itself too (the neighbours' tiles compute the same values again), and every pixel comes
+ * out the same whatever the tiling, the order of the tiles and the number of threads: the image
+ * is bit-identical across runs. The cost is the ring: about 13% more base samples with 32 x 32
+ * tiles.
+ */
+final class TileSampler {
+
+    private final PixelSampler pixels;
+    private final int width, height, samples, maxSamples;
+    private final double threshold;
+    private final boolean adaptive;
+    private final double[] px = new double[4];
+    // Base of the tile and its ring, row-major over the ring's bounding box; grown as needed.
+    private double[] baseR = new double[0], baseG = baseR, baseB = baseR, spread = baseR;
+    private long[] key = new long[0];
+
+    TileSampler(PixelSampler pixels, RenderSettings settings) {
+        this.pixels = pixels;
+        this.width = settings.width();
+        this.height = settings.height();
+        this.samples = settings.samples();
+        this.maxSamples = settings.maxSamples();
+        this.threshold = settings.adaptiveThreshold();
+        this.adaptive = settings.adaptive() && settings.maxSamples() > settings.samples();
+    }
+
+    /**
+     * Renders {@code tile} into {@code framebuffer}; stops early (returning false) when
+     * {@code cancelled} turns true, which it checks before each row.
+     *
+     * @param samplesPerPixel when not null (one entry per image pixel, row-major), receives the
+     *                        number of camera samples each pixel of the tile received
+     * @return the number of camera samples traced, or -1 if cancelled
+     */
+    long render(Tile tile, Framebuffer framebuffer, BooleanSupplier cancelled, int[] samplesPerPixel) {
+        return adaptive ? renderAdaptive(tile, framebuffer, cancelled, samplesPerPixel)
+                : renderUniform(tile, framebuffer, cancelled, samplesPerPixel);
+    }
+
+    private long renderUniform(Tile tile, Framebuffer framebuffer, BooleanSupplier cancelled, int[] map) {
+        for (int y = tile.y(); y < tile.y() + tile.height(); y++) {
+            if (cancelled.getAsBoolean()) {
+                return -1;
+            }
+            for (int x = tile.x(); x < tile.x() + tile.width(); x++) {
+                pixels.pixel(x, y, samples, px);
+                framebuffer.set(x, y, px[0], px[1], px[2]);
+                if (map != null) {
+                    map[y * width + x] = samples * samples;
+                }
+            }
+        }
+        return (long) tile.pixelCount() * samples * samples;
+    }
+
+    private long renderAdaptive(Tile tile, Framebuffer framebuffer, BooleanSupplier cancelled, int[] map) {
+        // The ring's bounding box, clipped to the image.
+        int x0 = Math.max(0, tile.x() - 1), x1 = Math.min(width, tile.x() + tile.width() + 1);
+        int y0 = Math.max(0, tile.y() - 1), y1 = Math.min(height, tile.y() + tile.height() + 1);
+        int w = x1 - x0, n = w * (y1 - y0);
+        if (key.length < n) {
+            baseR = new double[n];
+            baseG = new double[n];
+            baseB = new double[n];
+            spread = new double[n];
+            key = new long[n];
+        }
+        long traced = 0;
+        int base = samples * samples, refined = maxSamples * maxSamples;
+        for (int y = y0; y < y1; y++) {
+            if (cancelled.getAsBoolean()) {
+                return -1;
+            }
+            for (int x = x0; x < x1; x++) {
+                int k = (y - y0) * w + (x - x0);
+                key[k] = pixels.pixel(x, y, samples, px);
+                baseR[k] = px[0];
+                baseG[k] = px[1];
+                baseB[k] = px[2];
+                spread[k] = px[3];
+                traced += base;
+            }
+        }
+        for (int y = tile.y(); y < tile.y() + tile.height(); y++) {
+            if (cancelled.getAsBoolean()) {
+                return -1;
+            }
+            for (int x = tile.x(); x < tile.x() + tile.width(); x++) {
+                int k = (y - y0) * w + (x - x0);
+                if (needsRefinement(k, x - x0, y - y0, w, y1 - y0)) {
+                    pixels.pixel(x, y, maxSamples, px);
+                    framebuffer.set(x, y, px[0], px[1], px[2]);
+                    traced += refined;
+                    if (map != null) {
+                        map[y * width + x] = refined;
+                    }
+                } else {
+                    framebuffer.set(x, y, baseR[k], baseG[k], baseB[k]);
+                    if (map != null) {
+                        map[y * width + x] = base;
+                    }
+                }
+            }
+        }
+        return traced;
+    }
+
+    /** Whether the base pixel at {@code k} (column {@code bx}, row {@code by} of the box) must be refined. */
+    private boolean needsRefinement(int k, int bx, int by, int w, int h) {
+        if (key[k] == PixelSampler.MIXED || spread[k] > threshold) {
+            return true;
+        }
+        double r = PixelSampler.clamp(baseR[k]), g = PixelSampler.clamp(baseG[k]), b = PixelSampler.clamp(baseB[k]);
+        for (int dy = -1; dy <= 1; dy++) {
+            int ny = by + dy;
+            if (ny < 0 || ny >= h) {
+                continue;
+            }
+            for (int dx = -1; dx <= 1; dx++) {
+                int nx = bx + dx;
+                if (nx < 0 || nx >= w || (dx == 0 && dy == 0)) {
+                    continue;
+                }
+                int m = ny * w + nx;
+                if (key[m] != key[k]
+                        || Math.abs(PixelSampler.clamp(baseR[m]) - r) > threshold
+                        || Math.abs(PixelSampler.clamp(baseG[m]) - g) > threshold
+                        || Math.abs(PixelSampler.clamp(baseB[m]) - b) > threshold) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+}
