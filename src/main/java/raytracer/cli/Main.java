@@ -14,7 +14,7 @@ import picocli.CommandLine.Parameters;
 @Command(name = "raytracer", mixinStandardHelpOptions = true, versionProvider = Main.Version.class,
         description = {"A raytracer of the reference shading model.",
                 "Without a subcommand, opens the window on SCENE (or on the bundled default scene)."},
-        subcommands = {RenderCommand.class},
+        subcommands = {RenderCommand.class, AccuracyCommand.class},
         footer = {"", "Exit codes: 0 success, 1 failure (I/O or internal), 2 bad usage or scene errors."})
 public final class Main implements Callable<Integer> {
 
@@ -40,7 +40,7 @@ public final class Main implements Callable<Integer> {
     }
 
     private static boolean isWindow(String[] args) {
-        return args.length == 1 && !args[0].startsWith("-") && !args[0].equals("render") && !args[0].equals("bench");
+        return args.length == 1 && !args[0].startsWith("-") && !args[0].equals("render") && !args[0].equals("bench") && !args[0].equals("accuracy");
     }
 
     /** Runs the program with the given streams and returns its exit code (for tests). */

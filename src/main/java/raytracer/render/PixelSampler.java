@@ -38,10 +38,27 @@ final class PixelSampler {
      *         {@link #MIXED} when they differ
      */
     long pixel(int i, int j, int n, double[] out) {
+        return pixel(i, j, n, out, null, null);
+    }
+
+    /**
+     * As {@link #pixel(int, int, int, double[])}, and when {@code keys} is not null also records
+     * each sample's path key in {@code keys[sy * n + sx]} and its colour clamped to [0, 1] in
+     * {@code colours[3 (sy * n + sx) + c]}, sample {@code (sx, sy)} lying in column {@code sx}
+     * and row {@code sy} of the pixel's {@code n x n} cells.
+     */
+    long pixel(int i, int j, int n, double[] out, long[] keys, double[] colours) {
         if (n == 1) {
             tracer.trace(camera.through(i + 0.5, j + 0.5), out);
             out[3] = 0;
-            return nonMixed(tracer.pathKey());
+            long k = nonMixed(tracer.pathKey());
+            if (keys != null) {
+                keys[0] = k;
+                colours[0] = clamp(out[0]);
+                colours[1] = clamp(out[1]);
+                colours[2] = clamp(out[2]);
+            }
+            return k;
         }
         SplittableRandom random = new SplittableRandom(SEED ^ ((long) j * width + i) * 0x9E3779B97F4A7C15L);
         double r = 0, g = 0, b = 0;
@@ -64,6 +81,13 @@ final class PixelSampler {
                 maxG = Math.max(maxG, cg);
                 maxB = Math.max(maxB, cb);
                 long k = nonMixed(tracer.pathKey());
+                if (keys != null) {
+                    int at = sy * n + sx;
+                    keys[at] = k;
+                    colours[3 * at] = cr;
+                    colours[3 * at + 1] = cg;
+                    colours[3 * at + 2] = cb;
+                }
                 if (sx == 0 && sy == 0) {
                     key = k;
                 } else if (k != key) {

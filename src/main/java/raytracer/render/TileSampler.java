@@ -39,6 +39,13 @@ final class TileSampler {
     // Base of the tile and its ring, row-major over the ring's bounding box; grown as needed.
     private double[] baseR = new double[0], baseG = baseR, baseB = baseR, spread = baseR;
     private long[] key = new long[0];
+    // Refinement state of each box pixel, and the queue of pixels to refine.
+    private static final byte BASE = 0, QUEUED = 1, REFINED = 2;
+    private byte[] state = new byte[0];
+    private int[] queue = new int[0];
+    // Keys and clamped colours of the samples of the pixel being refined.
+    private final long[] sampleKeys;
+    private final double[] sampleColours;
 
     TileSampler(PixelSampler pixels, RenderSettings settings) {
         this.pixels = pixels;
@@ -48,6 +55,8 @@ final class TileSampler {
         this.maxSamples = settings.maxSamples();
         this.threshold = settings.adaptiveThreshold();
         this.adaptive = settings.adaptive() && settings.maxSamples() > settings.samples();
+        this.sampleKeys = new long[maxSamples * maxSamples];
+        this.sampleColours = new double[3 * maxSamples * maxSamples];
     }
 
     /**
@@ -83,13 +92,15 @@ final class TileSampler {
         // The ring's bounding box, clipped to the image.
         int x0 = Math.max(0, tile.x() - 1), x1 = Math.min(width, tile.x() + tile.width() + 1);
         int y0 = Math.max(0, tile.y() - 1), y1 = Math.min(height, tile.y() + tile.height() + 1);
-        int w = x1 - x0, n = w * (y1 - y0);
+        int w = x1 - x0, h = y1 - y0, n = w * h;
         if (key.length < n) {
             baseR = new double[n];
             baseG = new double[n];
             baseB = new double[n];
             spread = new double[n];
             key = new long[n];
+            state = new byte[n];
+            queue = new int[n];
         }
         long traced = 0;
         int base = samples * samples, refined = maxSamples * maxSamples;
@@ -107,28 +118,80 @@ final class TileSampler {
                 traced += base;
             }
         }
+        // Pixels the base finds at an edge; then, from each refined pixel, those neighbours that
+        // its outer samples show to differ from what their own base saw.
+        int head = 0, tail = 0;
         for (int y = tile.y(); y < tile.y() + tile.height(); y++) {
-            if (cancelled.getAsBoolean()) {
-                return -1;
-            }
             for (int x = tile.x(); x < tile.x() + tile.width(); x++) {
                 int k = (y - y0) * w + (x - x0);
-                if (needsRefinement(k, x - x0, y - y0, w, y1 - y0)) {
-                    pixels.pixel(x, y, maxSamples, px);
-                    framebuffer.set(x, y, px[0], px[1], px[2]);
-                    traced += refined;
-                    if (map != null) {
-                        map[y * width + x] = refined;
+                boolean edge = needsRefinement(k, x - x0, y - y0, w, h);
+                state[k] = edge ? QUEUED : BASE;
+                if (edge) {
+                    queue[tail++] = k;
+                }
+            }
+        }
+        int tx0 = tile.x() - x0, ty0 = tile.y() - y0, tx1 = tx0 + tile.width(), ty1 = ty0 + tile.height();
+        while (head < tail) {
+            if ((head & 31) == 0 && cancelled.getAsBoolean()) {
+                return -1;
+            }
+            int k = queue[head++];
+            int bx = k % w, by = k / w;
+            pixels.pixel(x0 + bx, y0 + by, maxSamples, px, sampleKeys, sampleColours);
+            framebuffer.set(x0 + bx, y0 + by, px[0], px[1], px[2]);
+            state[k] = REFINED;
+            traced += refined;
+            for (int dy = -1; dy <= 1; dy++) {
+                for (int dx = -1; dx <= 1; dx++) {
+                    int nx = bx + dx, ny = by + dy;
+                    if ((dx | dy) == 0 || nx < tx0 || nx >= tx1 || ny < ty0 || ny >= ty1) {
+                        continue;
                     }
-                } else {
-                    framebuffer.set(x, y, baseR[k], baseG[k], baseB[k]);
-                    if (map != null) {
-                        map[y * width + x] = base;
+                    int m = ny * w + nx;
+                    if (state[m] == BASE && borderDiffers(dx, dy, m)) {
+                        state[m] = QUEUED;
+                        queue[tail++] = m;
                     }
                 }
             }
         }
+        for (int y = tile.y(); y < tile.y() + tile.height(); y++) {
+            for (int x = tile.x(); x < tile.x() + tile.width(); x++) {
+                int k = (y - y0) * w + (x - x0);
+                if (state[k] == BASE) {
+                    framebuffer.set(x, y, baseR[k], baseG[k], baseB[k]);
+                }
+                if (map != null) {
+                    map[y * width + x] = state[k] == REFINED ? refined : base;
+                }
+            }
+        }
         return traced;
+    }
+
+    /**
+     * Whether the samples of the pixel just refined that lie along its side (or corner) toward
+     * neighbour {@code m}, in direction {@code (dx, dy)}, met something else than the neighbour's
+     * base: another key, or a colour further than the threshold.
+     */
+    private boolean borderDiffers(int dx, int dy, int m) {
+        int n = maxSamples;
+        int sxFrom = dx < 0 ? 0 : dx > 0 ? n - 1 : 0, sxTo = dx < 0 ? 0 : n - 1;
+        int syFrom = dy < 0 ? 0 : dy > 0 ? n - 1 : 0, syTo = dy < 0 ? 0 : n - 1;
+        double r = PixelSampler.clamp(baseR[m]), g = PixelSampler.clamp(baseG[m]), b = PixelSampler.clamp(baseB[m]);
+        for (int sy = syFrom; sy <= syTo; sy++) {
+            for (int sx = sxFrom; sx <= sxTo; sx++) {
+                int at = sy * n + sx;
+                if (sampleKeys[at] != key[m]
+                        || Math.abs(sampleColours[3 * at] - r) > threshold
+                        || Math.abs(sampleColours[3 * at + 1] - g) > threshold
+                        || Math.abs(sampleColours[3 * at + 2] - b) > threshold) {
+                    return true;
+                }
+            }
+        }
+        return false;
     }
 
     /** Whether the base pixel at {@code k} (column {@code bx}, row {@code by} of the box) must be refined. */
