@@ -70,8 +70,7 @@ public final class RenderCommand implements Callable<Integer> {
                     "step; 'off' follows every path to the depth bound (default: the scene's, else auto)."})
     String cutoff;
 
-    @Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: one per core, ${DEFAULT-VALUE}).",
-            defaultValue = "0")
+    @Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: one per core).")
     int threads;
 
     @Option(names = "--quiet", description = "Print nothing but errors.")
