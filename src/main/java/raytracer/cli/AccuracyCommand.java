@@ -48,6 +48,11 @@ public final class AccuracyCommand implements Callable<Integer> {
             description = "Timed renders of each setting, at least (default: ${DEFAULT-VALUE}).")
     int runs;
 
+    @Option(names = "--seconds-per-setting", paramLabel = "S", defaultValue = "0.4",
+            description = {"Keep timing a scene's settings in rounds until S seconds per setting are spent",
+                    "(at most 15 rounds; default: ${DEFAULT-VALUE}). 0 makes exactly --runs rounds."})
+    double secondsPerSetting;
+
     @Option(names = "--threads", paramLabel = "N", defaultValue = "0",
             description = "Worker threads (default: one per core).")
     int threads;
@@ -58,14 +63,14 @@ public final class AccuracyCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         PrintWriter err = spec.commandLine().getErr();
-        if (width < 1 || height < 1 || runs < 1) {
-            err.println("error: --width, --height and --runs must be positive");
+        if (width < 1 || height < 1 || runs < 1 || !(secondsPerSetting >= 0)) {
+            err.println("error: --width, --height and --runs must be positive, --seconds-per-setting not negative");
             return Main.SCENE_ERROR;
         }
         int workers = threads > 0 ? threads : Renderer.defaultThreads();
         AccuracyStudy.Config standard = AccuracyStudy.Config.standard(workers);
         AccuracyStudy.Config config = new AccuracyStudy.Config(width, height, workers, standard.referenceSamples(),
-                runs, Math.max(runs, standard.maxRuns()), standard.minSeconds());
+                runs, Math.max(runs, standard.maxRuns()), secondsPerSetting);
         List<StudyScene> all = StudyScenes.all(width, height);
         List<StudyScene> chosen = scenes == null ? all : all.stream().filter(s -> scenes.contains(s.name())).toList();
         if (scenes != null && chosen.size() != scenes.size()) {
