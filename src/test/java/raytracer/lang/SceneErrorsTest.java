@@ -150,6 +150,8 @@ class SceneErrorsTest {
                 error("sphere { center <[[1e400]], 0, 0> radius 1 }", "number out of range: 1e400"),
                 error("sphere { center <0, 0, 0> radius [[-2E+999]] }", "number out of range: -2E+999"),
                 error("ambient [[1e309]]", "number out of range: 1e309"),
+                // too small to represent: reads as 0, which a radius may not be
+                error("sphere { center <0, 0, 0> radius [[1e-400]] }", "radius must be positive, found 1e-400"),
                 error("sphere { center <0, 0, 0> radius [[10px]] }", "malformed number '10px'"),
                 error("sphere { center <0, 0, 0> radius [[1e]] }", "malformed number '1e'"),
                 error("sphere { center <0, 0, [[1.2.3]]> radius 1 }", "malformed number '1.2.3'"));
@@ -186,6 +188,8 @@ class SceneErrorsTest {
                 error("camera { position [[<0, 0, 0>]] }",
                         "camera position and look_at coincide: the camera has no view direction"),
                 error("camera { position <0, 0, 5> up [[<0, 0, -2>]] }", "up is parallel to the view direction"),
+                error("camera { position <1e308, 0, 0> look_at [[<-1e308, 0, 0>]] }",
+                        "camera position and look_at are too far apart: their difference overflows"),
                 error("camera { position [[<0, 5, 0>]] }",
                         "the view direction is parallel to the default up <0, 1, 0>: give an up field"),
                 error("camera { position <0, 0, 5> up [[<0, 0, 0>]] }", "up must not be the zero vector"),
