@@ -19,8 +19,8 @@ import raytracer.scene.Scene;
  * Renders the reference of each scene of the study and then each setting, timing it and
  * measuring its error. Each timed figure is the fastest of several renders, after a warm-up that
  * lets the JIT compile the render paths: the fastest run is the one least disturbed by other work
- * on the machine. The settings of a scene are rendered in rounds, each setting once a round, for
- * at least {@link Config#minRuns()} rounds and then until {@link Config#minSeconds()} per setting
+ * on the machine. The settings of a scene are rendered in rounds, each setting once a round (or
+ * repeatedly for {@link #ROUND_NANOS} if it is faster), for at least {@link Config#minRuns()} rounds and then until {@link Config#minSeconds()} per setting
  * have been spent or {@link Config#maxRuns()} rounds made. Stateless.
  */
 public final class AccuracyStudy {
@@ -166,6 +166,9 @@ public final class AccuracyStudy {
         return List.copyOf(results);
     }
 
+    /** Time each setting spends rendering in a round, at least (one render, if it is longer). */
+    static final long ROUND_NANOS = 30_000_000L;
+
     /** The timed renders of one setting on one scene. */
     private static final class Timed {
         private final StudyScene study;
@@ -184,15 +187,22 @@ public final class AccuracyStudy {
             this.prepared = new PreparedScene(study.scene().withSettings(settings));
         }
 
-        /** Renders once; returns the render's time in nanoseconds. */
+        /**
+         * Renders once, and again until {@link #ROUND_NANOS} have passed, so that a render of a few
+         * milliseconds is timed many times; returns the time spent in nanoseconds.
+         */
         long run(int threads) {
-            RenderJob job = Renderer.start(prepared, threads, TileListener.NONE);
-            last = job.await();
-            cameraSamples = job.cameraSamplesSoFar();
-            long nanos = last.stats().nanos();
-            best = Math.min(best, nanos);
-            runs++;
-            return nanos;
+            long spent = 0;
+            do {
+                RenderJob job = Renderer.start(prepared, threads, TileListener.NONE);
+                last = job.await();
+                cameraSamples = job.cameraSamplesSoFar();
+                long nanos = last.stats().nanos();
+                best = Math.min(best, nanos);
+                runs++;
+                spent += nanos;
+            } while (spent < ROUND_NANOS);
+            return spent;
         }
 
         /** @param uncut the one-sample images without cutoff, by depth */

@@ -51,8 +51,9 @@ public final class SpeedErrorReport {
                 : Setting.adaptive(0.05, 4);
         for (AccuracyStudy.SceneResult r : results) {
             String name = r.scene().name();
-            ImageFiles.write(r.reference(), images.resolve("speed-vs-error-" + name + "-reference.png"));
-            ImageFiles.write(sampleMap(r.scene(), mapped, r.reference(), config.threads()),
+            ImageFiles.write(enlarged(image(r.reference()), ENLARGEMENT),
+                    images.resolve("speed-vs-error-" + name + "-reference.png"));
+            ImageFiles.write(enlarged(sampleMap(r.scene(), mapped, r.reference(), config.threads()), ENLARGEMENT),
                     images.resolve("speed-vs-error-" + name + "-samples.png"));
             ImageFiles.write(ErrorTimePlot.draw(r, 900, 600), images.resolve("speed-vs-error-" + name + "-plot.png"));
         }
@@ -88,6 +89,14 @@ public final class SpeedErrorReport {
                         u4.seconds() * 1e3, 100 * ratio, 100 * best.samplesPerPixel() / u4.samplesPerPixel());
                 met = ratio <= 1.0 / 3 ? "yes" : "no";
             }
+            Measurement close = r.measurements().stream()
+                    .filter(m -> m.setting().family() == Setting.Family.ADAPTIVE)
+                    .filter(m -> m.error().rmse() <= 1.01 * u4.error().rmse())
+                    .min(Comparator.comparingDouble(Measurement::seconds)).orElse(null);
+            if (close != null && close != best) {
+                measured += String.format(Locale.ROOT, "; within 1%% of that RMSE (%.3f): %s in %.0f%% of the time",
+                        close.error().rmse(), close.setting().label(), 100 * close.seconds() / u4.seconds());
+            }
             rows.add(new String[] {"adaptive reaches the RMSE of uniform 4x4 in at most 1/3 of its time"
                     + (r.scene().edgeHeavy() ? " (edge-heavy scene)" : " (not an edge-heavy scene: for information)"),
                     r.scene().name(), measured, r.scene().edgeHeavy() ? met : "(" + met + ")"});
@@ -106,7 +115,8 @@ public final class SpeedErrorReport {
                             + "largest change %d/255, %.2f%% of pixels changed",
                     full, auto.seconds() * 1e3, off.seconds() * 1e3, 100 * timeSaved, 100 * raysSaved, change.max(),
                     100 * change.shareOff0());
-            boolean met = change.max() <= 1 && raysSaved > 0 && timeSaved > 0;
+            // Saving time means saving a measurable share of the work, not a timing fluctuation.
+            boolean met = change.max() <= 1 && raysSaved > 0.01 && timeSaved > 0;
             rows.add(new String[] {"the automatic cutoff saves time with no pixel off by more than 1/255"
                     + (r.scene().reflective() ? " (reflective scene)" : " (for information)"),
                     r.scene().name(), measured, r.scene().reflective() ? (met ? "yes" : "no") : "(" + (met ? "yes" : "no") + ")"});
@@ -154,6 +164,25 @@ public final class SpeedErrorReport {
 
     // ---------------------------------------------------------------------------------------
     // Images
+
+    /** Pictures are shown at this many times their size, each pixel a square (the study's images are small). */
+    static final int ENLARGEMENT = 2;
+
+    static BufferedImage image(Framebuffer f) {
+        BufferedImage out = new BufferedImage(f.width(), f.height(), BufferedImage.TYPE_INT_RGB);
+        out.setRGB(0, 0, f.width(), f.height(), f.toRgb8(), 0, f.width());
+        return out;
+    }
+
+    static BufferedImage enlarged(BufferedImage in, int k) {
+        BufferedImage out = new BufferedImage(in.getWidth() * k, in.getHeight() * k, BufferedImage.TYPE_INT_RGB);
+        for (int y = 0; y < out.getHeight(); y++) {
+            for (int x = 0; x < out.getWidth(); x++) {
+                out.setRGB(x, y, in.getRGB(x / k, y / k));
+            }
+        }
+        return out;
+    }
 
     /** The reference, dimmed, with the pixels that adaptive sampling refined in green. */
     static BufferedImage sampleMap(StudyScene study, Setting setting, Framebuffer reference, int threads) {
@@ -226,12 +255,13 @@ public final class SpeedErrorReport {
                 ## How it is measured
 
                 - **Reference**: %d x %d stratified samples per pixel, the scene's full reflection depth, no
-                  cutoff. Its own error against the exact pixel mean is well below what the table resolves.
+                  cutoff.
                 - **Error**, against the reference, on the 8-bit values the output holds (each channel clamped to
                   [0, 1], then `round(255 v)`): the RMSE over all channels, the maximum channel error, the PSNR
                   (`20 log10(255 / RMSE)`, in dB) and the share of pixels with a channel off by more than 2/255.
                 - **Time**: the render proper (not parsing or preparing the scene), the fastest of several
-                  renders (%d at least, %d at most), after a warm-up that lets the JIT compile the code. The
+                  renders (%d rounds at least, %d at most, a setting faster than 30 ms being rendered
+                  repeatedly within a round), after a warm-up that lets the JIT compile the code. The
                   settings of a scene are rendered in rounds, each once per round, so that other work on the
                   machine slows all settings alike; the fastest run is the least disturbed one. Times of a few
                   milliseconds remain noisy; the camera samples and rays per pixel are exact counts and
@@ -262,7 +292,9 @@ public final class SpeedErrorReport {
         for (String[] row : verdict.targetRows()) {
             b.append("| ").append(String.join(" | ", row)).append(" |\n");
         }
-        b.append("\nA \"(yes)\" or \"(no)\" in brackets is for information: the target does not apply to that scene.\n\n");
+        b.append("\nA \"(yes)\" or \"(no)\" in brackets is for information: the target does not apply to that scene.\n"
+                + "For the cutoff, \"saves time\" means that it saves more than 1% of the rays and that the measured\n"
+                + "time is lower.\n\n");
 
         b.append("## Recommended default\n\n");
         b.append("For final images: ").append(verdict.recommendation()).append(". Its figures:\n\n");
@@ -298,7 +330,7 @@ public final class SpeedErrorReport {
             String name = r.scene().name();
             b.append("### ").append(name).append("\n\n").append(capitalised(r.scene().description()));
             b.append(String.format(Locale.ROOT, ". Reference rendered in %.1f s. Left: the reference; right: where `%s` "
-                    + "refines (green).%n%n", r.referenceSeconds(), mapped.label()));
+                    + "refines (green); both at twice their size.%n%n", r.referenceSeconds(), mapped.label()));
             b.append(String.format("![%s: reference](images/speed-vs-error-%s-reference.png) "
                     + "![%s: refined pixels](images/speed-vs-error-%s-samples.png)%n%n", name, name, name, name));
             b.append(String.format("![%s: error against time](images/speed-vs-error-%s-plot.png)%n%n", name, name));

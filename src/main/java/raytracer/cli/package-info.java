@@ -1,5 +1,6 @@
 /**
- * The command line (picocli): {@code render} turns a scene file into an image headless; with
- * no subcommand the program opens the window. The outermost layer with {@code raytracer.ui}.
+ * The command line (picocli): {@code render} turns a scene file into an image headless,
+ * {@code accuracy} runs the speed-versus-error study; with no subcommand the program opens the
+ * window. The outermost layer with {@code raytracer.ui}.
  */
 package raytracer.cli;

@@ -17,17 +17,26 @@ import raytracer.scene.RenderSettings;
  *       (on base colours clamped to [0, 1]: differences the output cannot show do not count),</li>
  *   <li>or met different objects or shadows than one of them ({@link Tracer#pathKey()}: this
  *       finds edges between surfaces of similar colour, which a colour test misses),</li>
- *   <li>or whose own base samples differ in either way (possible when {@code samples > 1}).</li>
+ *   <li>or whose own base samples differ in either way (possible when {@code samples > 1}),</li>
+ *   <li>or, once a neighbour has been refined, whose side that neighbour's outer samples (its row,
+ *       column or corner of samples next to the pixel) show to differ, by key or by more than the
+ *       threshold, from the pixel's own base. This follows an edge, a thin line or a highlight
+ *       past the places where the base samples missed it, pixel by pixel.</li>
  * </ul>
  * A refined pixel is exactly the pixel of uniform {@code maxSamples} sampling; any other is
  * exactly the pixel of uniform {@code samples} sampling.
  *
- * <p>The decision for a pixel depends only on the base samples of the pixel and its neighbours,
- * which depend only on their positions. A tile therefore computes the base of a one-pixel ring
- * around itself too (the neighbours' tiles compute the same values again), and every pixel comes
- * out the same whatever the tiling, the order of the tiles and the number of threads: the image
- * is bit-identical across runs. The cost is the ring: about 13% more base samples with 32 x 32
- * tiles.
+ * <p><b>Determinism.</b> The first three tests depend only on the base samples of the pixel and
+ * its neighbours, which depend only on their positions; a tile computes the base of a one-pixel
+ * ring around itself too (the neighbouring tiles compute the same values again: about 13% more
+ * base samples with 32 x 32 tiles). The fourth test stays inside the tile: following an edge into
+ * the next tile would make a tile's pixels depend on another tile's work. A pixel's value therefore
+ * depends on the scene, its position and the tiling. The tiling is fixed (32 x 32 tiles from the
+ * top-left corner, {@link TileOrder}), and the set of refined pixels of a tile is the same whatever
+ * the order in which its queue is processed (a pixel is refined when some refined neighbour's
+ * samples call for it: the smallest set closed under that rule), so the image is bit-identical
+ * across runs, thread counts and tile orders. The price is that the following of an edge stops at
+ * a tile border: a line so thin that no base sample of a tile sees it is missed in that tile.
  */
 final class TileSampler {
 

@@ -101,7 +101,7 @@ class SamplingOptionsTest {
         assertEquals(900, plot.getWidth());
         assertEquals(600, plot.getHeight());
         BufferedImage reference = ImageIO.read(dir.resolve("images/speed-vs-error-edges-reference.png").toFile());
-        assertEquals(24, reference.getWidth());
+        assertEquals(48, reference.getWidth()); // shown at twice its size
         assertTrue(Files.exists(dir.resolve("images/speed-vs-error-edges-samples.png")));
     }
 
