@@ -1,0 +1,843 @@
+package raytracer.accel;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.RecursiveAction;
+import java.util.concurrent.atomic.AtomicInteger;
+import raytracer.geometry.Aabb;
+import raytracer.geometry.Hit;
+import raytracer.geometry.Intersector;
+import raytracer.geometry.Ray;
+import raytracer.geometry.Shape;
+import raytracer.geometry.ShapeList;
+import raytracer.geometry.TriangleMesh;
+import raytracer.geometry.Watertight;
+
+/**
+ * A bounding volume hierarchy over the primitives of a scene's shapes: every bounded primitive
+ * (each triangle of a mesh individually) is a leaf entry; unbounded shapes (infinite planes) are
+ * kept beside it in a short list that every ray tests. Immutable once built; safe to share
+ * between threads.
+ *
+ * <h2>Layout</h2>
+ * The tree is flattened into arrays. The two children of an interior node are stored side by side
+ * ({@code c} and {@code c + 1}), so that a node names its children with one index and the build
+ * can hand out pairs of slots from several threads at once. Per node: its box as six floats
+ * (rounded outward from the doubles of the geometry, so a float box always contains the exact
+ * one) and two ints: the first child (interior) or first entry (leaf), and the entry count
+ * ({@code 0} for an interior node). Entries are (shape, primitive) pairs in leaf order.
+ *
+ * <h2>Build</h2>
+ * Top-down, with the surface area heuristic evaluated over {@value #BINS} bins of the centroids
+ * along the axis where they spread most (Wald 2007). A node becomes a leaf when no split is
+ * cheaper than testing its entries, up to {@value #MAX_LEAF} of them. Subtrees above a few
+ * thousand entries are built in parallel on the common fork-join pool.
+ *
+ * <h2>Traversal</h2>
+ * At an interior node both children's boxes are tested and the nearer one (by entry distance) is
+ * visited first, the other pushed on a small stack; a box is skipped when its entry lies beyond
+ * the nearest hit so far. Shadow rays ({@link #occluded}) stop at the first hit. The box test
+ * follows pbrt (section 6.8.2): the far slab distance is enlarged by {@code 1 + 2 gamma(3)} so that
+ * rounding never makes a ray miss a box it enters.
+ *
+ * <h2>Same answer as the plain list</h2>
+ * Every primitive test is the shape's own {@link Shape#intersect}, with the same arguments as
+ * {@link raytracer.geometry.ShapeList} would give it, so distances agree bit for bit. Where two
+ * primitives are hit at exactly the same distance, the list keeps the first in (shape, primitive)
+ * order; so does this hierarchy, by comparing those indices on ties. Hence {@link #closestHit}
+ * returns exactly what the plain list returns.
+ */
+public final class Bvh implements Intersector {
+
+    static final int BINS = 16;
+    static final int MAX_LEAF = 8;
+    /** Cost of visiting a node (two box tests), relative to one primitive test; chosen by measurement. */
+    private static final double TRAVERSAL_COST = 2;
+    /** Nodes of more entries than this choose their split on a sample of {@value #SAMPLES} entries. */
+    private static final int SAMPLE_ABOVE = 1 << 15;
+    private static final int SAMPLES = 1 << 13;
+    /** Subtrees larger than this are built as separate fork-join tasks. */
+    private static final int PARALLEL_MIN = 4096;
+    private static final double GAMMA3 = 3 * 0x1p-53 / (1 - 3 * 0x1p-53);
+    private static final double FAR_SCALE = 1 + 2 * GAMMA3;
+
+    private final Shape[] shapes;
+    /** Unbounded shapes, by index into {@link #shapes}. */
+    private final int[] unbounded;
+    /**
+     * {@value #NODE} floats per node: min x, y, z, max x, y, z, then two ints stored as float bits:
+     * the first child (interior) or first entry (leaf), and the entry count (0 for interior).
+     */
+    private final float[] nodes;
+    private final int nodeCount;
+    private final int[] entryShape;
+    private final int[] entryPrimitive;
+    /**
+     * For each entry that is a mesh triangle, its nine vertex coordinates, in leaf order: the leaf
+     * loop reads them in sequence instead of chasing the mesh's indices to scattered vertices,
+     * which is what a ray's time goes to in a mesh of a million triangles. The values are those
+     * the mesh itself passes to {@link Watertight#intersect}, so hits are the same bit for bit.
+     */
+    private final double[] entryVertices;
+    /** Meshes by shape index (null for other shapes), for a direct call in the leaf loop. */
+    private final TriangleMesh[] meshes;
+    private final int depth;
+    private final long buildNanos;
+
+    /**
+     * Largest number of bounded primitives for which the plain list is used: below it, testing
+     * every primitive costs less than traversing a hierarchy (measured, see docs/performance.md).
+     */
+    public static final int LIST_MAX_PRIMITIVES = 8;
+
+    /**
+     * The plain {@link ShapeList} when the scene has at most {@link #LIST_MAX_PRIMITIVES} bounded
+     * primitives, a hierarchy otherwise. Both give the same hits.
+     */
+    public static Intersector orPlainList(List<? extends Shape> shapes) {
+        long bounded = 0;
+        for (Shape s : shapes) {
+            if (s instanceof TriangleMesh || s.bounds(0).isBounded() || s.primitiveCount() > 1) {
+                bounded += s.primitiveCount();
+            }
+        }
+        return bounded <= LIST_MAX_PRIMITIVES ? new ShapeList(shapes) : build(shapes);
+    }
+
+    /** Builds the hierarchy over {@code shapes} (indices of hits are positions in this list). */
+    public static Bvh build(List<? extends Shape> shapes) {
+        return new Bvh(shapes);
+    }
+
+    private Bvh(List<? extends Shape> list) {
+        long t0 = System.nanoTime();
+        this.shapes = list.toArray(new Shape[0]);
+        this.meshes = new TriangleMesh[shapes.length];
+        List<Integer> unb = new ArrayList<>();
+        int total = 0;
+        int[] firstEntry = new int[shapes.length + 1];
+        for (int s = 0; s < shapes.length; s++) {
+            Shape shape = shapes[s];
+            firstEntry[s] = total;
+            if (shape instanceof TriangleMesh m) {
+                meshes[s] = m;
+                total = Math.addExact(total, m.triangleCount());
+            } else if (!shape.bounds(0).isBounded() && shape.primitiveCount() == 1) {
+                unb.add(s);
+            } else {
+                total = Math.addExact(total, shape.primitiveCount());
+            }
+        }
+        firstEntry[shapes.length] = total;
+        this.unbounded = unb.stream().mapToInt(Integer::intValue).toArray();
+
+        // Entries: (shape, primitive), and for the build one record of STRIDE floats each: the
+        // box rounded outward to float, and the entry's index.
+        int n = total;
+        int[] eShape = new int[n], ePrim = new int[n];
+        float[] rec = new float[STRIDE * n];
+        boolean[] isUnbounded = new boolean[shapes.length];
+        for (int s : unbounded) {
+            isUnbounded[s] = true;
+        }
+        fillEntries(firstEntry, isUnbounded, eShape, ePrim, rec);
+
+        Builder b = new Builder(rec, n);
+        if (n > 0) {
+            b.run();
+        }
+        this.nodeCount = n > 0 ? b.nodes.get() : 0;
+        this.nodes = java.util.Arrays.copyOf(b.node, NODE * nodeCount);
+        this.entryShape = new int[n];
+        this.entryPrimitive = new int[n];
+        this.entryVertices = new double[9 * n];
+        int chunks = (n + FILL_CHUNK - 1) / FILL_CHUNK;
+        java.util.stream.IntStream range = java.util.stream.IntStream.range(0, chunks);
+        (chunks > 1 ? range.parallel() : range).forEach(c -> {
+            for (int i = c * FILL_CHUNK; i < Math.min(n, (c + 1) * FILL_CHUNK); i++) {
+                orderEntry(i, rec, eShape, ePrim);
+            }
+        });
+        this.depth = b.maxDepth.get();
+        this.buildNanos = System.nanoTime() - t0;
+    }
+
+    /** Puts the entry of build record {@code i} at leaf position {@code i}. */
+    private void orderEntry(int i, float[] rec, int[] eShape, int[] ePrim) {
+        int e = Float.floatToRawIntBits(rec[STRIDE * i + 6]);
+        int s = eShape[e], p = ePrim[e];
+        entryShape[i] = s;
+        entryPrimitive[i] = p;
+        if (meshes[s] != null) {
+            meshes[s].vertices(p, entryVertices, 9 * i);
+        }
+    }
+
+    /** Floats per build record: min x, y, z, max x, y, z, entry index (as float bits), padding. */
+    private static final int STRIDE = 8;
+    /** Sibling pairs a build task reserves at a time (a shared counter per pair would be contended). */
+    private static final int PAIRS_PER_BLOCK = 32;
+    /** Floats per node. */
+    private static final int NODE = 8;
+
+    private void fillEntries(int[] firstEntry, boolean[] isUnbounded, int[] eShape, int[] ePrim, float[] rec) {
+        // Chunks of entries, filled in parallel; the work of one entry is a method of its own so
+        // that it is compiled after a few hundred calls rather than interpreted for a whole chunk.
+        List<int[]> chunks = new ArrayList<>();
+        for (int s = 0; s < shapes.length; s++) {
+            if (isUnbounded[s]) {
+                continue;
+            }
+            int from = firstEntry[s], prims = firstEntry[s + 1] - from;
+            for (int p0 = 0; p0 < prims; p0 += FILL_CHUNK) {
+                chunks.add(new int[] {s, from, p0, Math.min(prims, p0 + FILL_CHUNK)});
+            }
+        }
+        (chunks.size() > 1 ? chunks.parallelStream() : chunks.stream()).forEach(c -> {
+            double[] bb = new double[6];
+            for (int p = c[2]; p < c[3]; p++) {
+                fillEntry(c[0], c[1] + p, p, eShape, ePrim, rec, bb);
+            }
+        });
+    }
+
+    private static final int FILL_CHUNK = 8192;
+
+    private void fillEntry(int shapeIndex, int e, int p, int[] eShape, int[] ePrim, float[] rec, double[] bb) {
+        eShape[e] = shapeIndex;
+        ePrim[e] = p;
+        TriangleMesh mesh = meshes[shapeIndex];
+        if (mesh != null) {
+            mesh.bounds(p, bb, 0);
+        } else {
+            Aabb a = shapes[shapeIndex].bounds(p);
+            if (!a.isBounded()) {
+                throw new IllegalArgumentException("shape " + shapeIndex + " mixes bounded and unbounded primitives");
+            }
+            bb[0] = a.min().x();
+            bb[1] = a.min().y();
+            bb[2] = a.min().z();
+            bb[3] = a.max().x();
+            bb[4] = a.max().y();
+            bb[5] = a.max().z();
+        }
+        int o = STRIDE * e;
+        for (int d = 0; d < 3; d++) {
+            rec[o + d] = down(bb[d]);
+            rec[o + 3 + d] = up(bb[3 + d]);
+        }
+        rec[o + 6] = Float.intBitsToFloat(e);
+    }
+
+    /** The largest float not above {@code v}. */
+    static float down(double v) {
+        float f = (float) v;
+        return f > v ? Math.nextDown(f) : f;
+    }
+
+    /** The smallest float not below {@code v}. */
+    static float up(double v) {
+        float f = (float) v;
+        return f < v ? Math.nextUp(f) : f;
+    }
+
+    // ---------------------------------------------------------------- build
+
+    /**
+     * The top-down binned SAH build. The records of the entries are moved as they are partitioned,
+     * so that every pass over a node's entries reads memory in order. Writes into shared arrays
+     * from several tasks: each node is written by the one task that owns it.
+     */
+    private static final class Builder {
+        final float[] rec;
+        final float[] node;
+        final AtomicInteger nodes = new AtomicInteger(1);
+        final AtomicInteger maxDepth = new AtomicInteger();
+        final int n;
+
+        Builder(float[] rec, int n) {
+            this.rec = rec;
+            this.n = n;
+            // A tree of n leaves has 2n - 1 nodes; each task may leave part of its last block unused.
+            int capacity = Math.max(1, 2 * n - 1) + 2 * PAIRS_PER_BLOCK * (n / PARALLEL_MIN + 2);
+            this.node = new float[NODE * capacity];
+        }
+
+        void run() {
+            float[] b = new float[12];
+            initBounds(b);
+            for (int i = 0; i < n; i++) {
+                grow(b, i);
+            }
+            System.arraycopy(b, 0, node, 0, 6);
+            Task root = new Task(this, 0, 0, n, b, 1);
+            // Run by this thread, which builds one side of each split while the common pool takes
+            // the forked other sides.
+            root.invoke();
+        }
+
+        static void initBounds(float[] b) {
+            for (int d = 0; d < 3; d++) {
+                b[d] = Float.POSITIVE_INFINITY;
+                b[3 + d] = Float.NEGATIVE_INFINITY;
+                b[6 + d] = Float.POSITIVE_INFINITY;
+                b[9 + d] = Float.NEGATIVE_INFINITY;
+            }
+        }
+
+        /**
+         * Grows box {@code b[0..5]} and centroid box {@code b[6..11]} by record {@code i}. Centroids
+         * are kept doubled ({@code min + max}), which orders and bins them the same way.
+         */
+        void grow(float[] b, int i) {
+            int k = STRIDE * i;
+            float[] r = rec;
+            for (int d = 0; d < 3; d++) {
+                float l = r[k + d], h = r[k + 3 + d], c = l + h;
+                b[d] = l < b[d] ? l : b[d];
+                b[3 + d] = h > b[3 + d] ? h : b[3 + d];
+                b[6 + d] = c < b[6 + d] ? c : b[6 + d];
+                b[9 + d] = c > b[9 + d] ? c : b[9 + d];
+            }
+        }
+
+        void leaf(int node, int start, int end, int depth) {
+            this.node[NODE * node + 6] = Float.intBitsToFloat(start);
+            this.node[NODE * node + 7] = Float.intBitsToFloat(end - start);
+            if (depth > maxDepth.get()) {
+                maxDepth.accumulateAndGet(depth, Math::max);
+            }
+        }
+
+        /**
+         * Builds the subtree of {@code node} over records {@code [start, end)}, whose box and
+         * centroid box are {@code bounds}; forks the larger subtrees into {@code forked}.
+         */
+        void build(int node, int start, int end, float[] bounds, int depth, Scratch s, List<Task> forked) {
+            while (true) {
+                int size = end - start;
+                if (size <= 1) {
+                    leaf(node, start, end, depth);
+                    return;
+                }
+                int axis = 0;
+                float ext = bounds[9] - bounds[6];
+                for (int d = 1; d < 3; d++) {
+                    float e = bounds[9 + d] - bounds[6 + d];
+                    if (e > ext) {
+                        ext = e;
+                        axis = d;
+                    }
+                }
+                int mid;
+                float[] left = new float[12], right = new float[12];
+                if (!(ext > 0)) {
+                    // Every centroid in one point: no plane separates them.
+                    if (size <= MAX_LEAF) {
+                        leaf(node, start, end, depth);
+                        return;
+                    }
+                    mid = start + size / 2;
+                    initBounds(left);
+                    initBounds(right);
+                    for (int i = start; i < mid; i++) {
+                        grow(left, i);
+                    }
+                    for (int i = mid; i < end; i++) {
+                        grow(right, i);
+                    }
+                } else {
+                    mid = split(start, end, bounds, axis, ext, left, right, s);
+                    if (mid < 0 && size <= MAX_LEAF) {
+                        leaf(node, start, end, depth);
+                        return;
+                    }
+                    if (mid < 0) { // no split found among the bins (rounding): halve the range
+                        mid = start + size / 2;
+                        initBounds(left);
+                        initBounds(right);
+                        for (int i = start; i < mid; i++) {
+                            grow(left, i);
+                        }
+                        for (int i = mid; i < end; i++) {
+                            grow(right, i);
+                        }
+                    }
+                }
+                int c = s.pair(this);
+                this.node[NODE * node + 6] = Float.intBitsToFloat(c);
+                this.node[NODE * node + 7] = 0;
+                System.arraycopy(left, 0, this.node, NODE * c, 6);
+                System.arraycopy(right, 0, this.node, NODE * (c + 1), 6);
+                // Continue with the larger side here; fork or recurse into the smaller one.
+                boolean leftLarger = mid - start >= end - mid;
+                int oStart = leftLarger ? mid : start, oEnd = leftLarger ? end : mid;
+                int oNode = leftLarger ? c + 1 : c;
+                float[] oBounds = leftLarger ? right : left;
+                if (oEnd - oStart >= PARALLEL_MIN) {
+                    Task t = new Task(this, oNode, oStart, oEnd, oBounds, depth + 1);
+                    t.fork();
+                    forked.add(t);
+                } else {
+                    build(oNode, oStart, oEnd, oBounds, depth + 1, s, forked);
+                }
+                node = leftLarger ? c : c + 1;
+                start = leftLarger ? start : mid;
+                end = leftLarger ? mid : end;
+                bounds = leftLarger ? left : right;
+                depth++;
+            }
+        }
+
+        /**
+         * Bins the centroids of records {@code [start, end)} along {@code axis}, picks the cheapest
+         * split by the SAH, partitions the records around it and returns the first of the right
+         * side, with the bounds of both sides in {@code left} and {@code right}; or returns -1 when
+         * a leaf is cheaper.
+         */
+        int split(int start, int end, float[] bounds, int axis, float ext, float[] left, float[] right, Scratch s) {
+            int size = end - start;
+            int nb = size < BINS / 2 ? 2 * size : BINS;
+            float cmin = bounds[6 + axis];
+            float scale = nb * (1 - 0x1p-20f) / ext;
+            int[] binCount = s.binCount;
+            float[] bin = s.bin;
+            for (int j = 0; j < nb; j++) {
+                binCount[j] = 0;
+                int o = 12 * j;
+                for (int d = 0; d < 3; d++) {
+                    bin[o + d] = Float.POSITIVE_INFINITY;
+                    bin[o + 3 + d] = Float.NEGATIVE_INFINITY;
+                    bin[o + 6 + d] = Float.POSITIVE_INFINITY;
+                    bin[o + 9 + d] = Float.NEGATIVE_INFINITY;
+                }
+            }
+            // A large node is binned on an even sample of its entries: the plane the SAH picks
+            // hardly changes, and the one full pass left is the partition, which computes the
+            // exact bounds of both sides itself.
+            boolean sampled = size > SAMPLE_ABOVE;
+            int step = sampled ? size / SAMPLES : 1;
+            int binned = binEntries(start, end, step, axis, cmin, scale, nb, binCount, bin);
+            // Sweep from the right: count times area of bins j..nb-1.
+            double[] rightCost = s.rightCost;
+            float[] acc = s.acc;
+            initBounds(acc);
+            int cnt = 0;
+            for (int j = nb - 1; j > 0; j--) {
+                mergeBox(acc, bin, 12 * j);
+                cnt += binCount[j];
+                rightCost[j] = cnt == 0 ? 0 : cnt * area(acc);
+            }
+            initBounds(acc);
+            cnt = 0;
+            double best = Double.POSITIVE_INFINITY;
+            int bestSplit = -1;
+            for (int j = 1; j < nb; j++) {
+                mergeBox(acc, bin, 12 * (j - 1));
+                cnt += binCount[j - 1];
+                if (cnt == 0 || cnt == binned) {
+                    continue;
+                }
+                double cost = cnt * area(acc) + rightCost[j];
+                if (cost < best) {
+                    best = cost;
+                    bestSplit = j;
+                }
+            }
+            if (bestSplit < 0) {
+                return -1;
+            }
+            double splitCost = TRAVERSAL_COST + best / area(bounds);
+            if (size <= MAX_LEAF && splitCost >= size) {
+                return -1;
+            }
+            initBounds(left);
+            initBounds(right);
+            if (sampled) {
+                return partitionWithBounds(start, end, axis, cmin, scale, nb, bestSplit, left, right);
+            }
+            for (int j = 0; j < nb; j++) {
+                mergeBox(j < bestSplit ? left : right, bin, 12 * j);
+            }
+            // A side's doubled centroids (min + max) lie within twice its box: bounds for choosing
+            // the next axis and binning range, a little looser than the exact centroid bounds.
+            for (int d = 0; d < 3; d++) {
+                left[6 + d] = 2 * left[d];
+                left[9 + d] = 2 * left[3 + d];
+                right[6 + d] = 2 * right[d];
+                right[9 + d] = 2 * right[3 + d];
+            }
+            return partition(start, end, axis, cmin, scale, nb, bestSplit);
+        }
+
+        // The loops over a node's records are methods of their own: the JIT compiles a long
+        // running loop on the spot (on-stack replacement) together with the whole method around
+        // it, so small methods keep those compilations small.
+
+        /** Adds every {@code step}-th record of {@code [start, end)} to its bin; returns how many. */
+        private int binEntries(int start, int end, int step, int axis, float cmin, float scale, int nb,
+                               int[] binCount, float[] bin) {
+            int binned = 0;
+            for (int i = start; i < end; i += step) {
+                addToBin(i, axis, cmin, scale, nb, binCount, bin);
+                binned++;
+            }
+            return binned;
+        }
+
+        /** Partitions records {@code [start, end)} by bin, swapping whole records; returns the first of the right side. */
+        private int partition(int start, int end, int axis, float cmin, float scale, int nb, int split) {
+            float[] r = rec;
+            int i = start, k = end - 1;
+            while (true) {
+                while (i <= k && binOf(r[STRIDE * i + axis] + r[STRIDE * i + 3 + axis], cmin, scale, nb) < split) {
+                    i++;
+                }
+                while (i <= k && binOf(r[STRIDE * k + axis] + r[STRIDE * k + 3 + axis], cmin, scale, nb) >= split) {
+                    k--;
+                }
+                if (i >= k) {
+                    return i;
+                }
+                swap(i, k);
+                i++;
+                k--;
+            }
+        }
+
+        private void swap(int i, int k) {
+            float[] r = rec;
+            int a = STRIDE * i, b = STRIDE * k;
+            for (int q = 0; q < STRIDE; q++) {
+                float t = r[a + q];
+                r[a + q] = r[b + q];
+                r[b + q] = t;
+            }
+        }
+
+        /**
+         * Partitions records {@code [start, end)} around bin {@code split}, growing {@code left} and
+         * {@code right} by every record that goes to each side; returns the first of the right side.
+         */
+        private int partitionWithBounds(int start, int end, int axis, float cmin, float scale, int nb, int split,
+                                        float[] left, float[] right) {
+            float[] r = rec;
+            int i = start, k = end - 1;
+            while (true) {
+                while (i <= k && binOf(r[STRIDE * i + axis] + r[STRIDE * i + 3 + axis], cmin, scale, nb) < split) {
+                    grow(left, i);
+                    i++;
+                }
+                while (i <= k && binOf(r[STRIDE * k + axis] + r[STRIDE * k + 3 + axis], cmin, scale, nb) >= split) {
+                    grow(right, k);
+                    k--;
+                }
+                if (i >= k) {
+                    return i;
+                }
+                swap(i, k);
+                grow(left, i);
+                grow(right, k);
+                i++;
+                k--;
+            }
+        }
+
+        /**
+         * Adds record {@code i} to its bin: count and box. A method of its own so that
+         * it is compiled early: the first nodes, the largest, would otherwise run interpreted.
+         */
+        private void addToBin(int i, int axis, float cmin, float scale, int nb, int[] binCount, float[] bin) {
+            float[] r = rec;
+            int k = STRIDE * i;
+            int j = binOf(r[k + axis] + r[k + 3 + axis], cmin, scale, nb);
+            binCount[j]++;
+            int o = 12 * j;
+            // The box only: six updates rather than twelve (centroid bounds are derived from it).
+            for (int d = 0; d < 3; d++) {
+                float l = r[k + d], h = r[k + 3 + d];
+                bin[o + d] = l < bin[o + d] ? l : bin[o + d];
+                bin[o + 3 + d] = h > bin[o + 3 + d] ? h : bin[o + 3 + d];
+            }
+        }
+
+        private static int binOf(float c, float cmin, float scale, int nb) {
+            int j = (int) ((c - cmin) * scale);
+            return j < 0 ? 0 : j >= nb ? nb - 1 : j;
+        }
+
+        /** Grows box {@code acc[0..5]} by that of bin {@code bin[o..o+5]} (no NaN occurs in boxes). */
+        private static void mergeBox(float[] acc, float[] bin, int o) {
+            for (int d = 0; d < 3; d++) {
+                float l = bin[o + d], h = bin[o + 3 + d];
+                acc[d] = l < acc[d] ? l : acc[d];
+                acc[3 + d] = h > acc[3 + d] ? h : acc[3 + d];
+            }
+        }
+
+        private static double area(float[] b) {
+            double x = (double) b[3] - b[0], y = (double) b[4] - b[1], z = (double) b[5] - b[2];
+            return x * y + y * z + z * x;
+        }
+    }
+
+    /** Per-task working arrays of the binning, reused from node to node. */
+    private static final class Scratch {
+        /** Node slots reserved by this task and not used yet, taken from the shared counter in blocks. */
+        int next, limit;
+
+        /** The index of a fresh pair of sibling slots. */
+        int pair(Builder b) {
+            if (next == limit) {
+                next = b.nodes.getAndAdd(2 * PAIRS_PER_BLOCK);
+                limit = next + 2 * PAIRS_PER_BLOCK;
+            }
+            int c = next;
+            next += 2;
+            return c;
+        }
+
+        final int[] binCount = new int[BINS];
+        final float[] bin = new float[12 * BINS];
+        final double[] rightCost = new double[BINS];
+        final float[] acc = new float[12];
+    }
+
+    /** One subtree built as a fork-join task; it joins the subtrees it forks itself. */
+    private static final class Task extends RecursiveAction {
+        private final Builder b;
+        private final int node, start, end, depth;
+        private final float[] bounds;
+
+        Task(Builder b, int node, int start, int end, float[] bounds, int depth) {
+            this.b = b;
+            this.node = node;
+            this.start = start;
+            this.end = end;
+            this.bounds = bounds;
+            this.depth = depth;
+        }
+
+        @Override
+        protected void compute() {
+            List<Task> forked = new ArrayList<>();
+            b.build(node, start, end, bounds, depth, new Scratch(), forked);
+            for (int i = forked.size() - 1; i >= 0; i--) {
+                forked.get(i).join();
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------- traversal
+
+    /**
+     * Entry distance of the ray into the box of {@code node}, or {@code +inf} when it misses the
+     * box or enters it only beyond {@code tMax}. {@code px, py, pz} tell where the direction
+     * component is positive or +0 (the near slab is then the box's minimum, else its maximum).
+     */
+    private double enter(int node, double ox, double oy, double oz, double ix, double iy, double iz,
+                         boolean px, boolean py, boolean pz, double tMax) {
+        int o = NODE * node;
+        float[] bx = nodes;
+        // Six loads at fixed offsets (one bounds check), then a select per axis.
+        double x0 = bx[o], y0 = bx[o + 1], z0 = bx[o + 2], x1 = bx[o + 3], y1 = bx[o + 4], z1 = bx[o + 5];
+        double nx = ((px ? x0 : x1) - ox) * ix, fx = ((px ? x1 : x0) - ox) * ix * FAR_SCALE;
+        double ny = ((py ? y0 : y1) - oy) * iy, fy = ((py ? y1 : y0) - oy) * iy * FAR_SCALE;
+        double nz = ((pz ? z0 : z1) - oz) * iz, fz = ((pz ? z1 : z0) - oz) * iz * FAR_SCALE;
+        // A NaN (the ray lies in a slab's plane, parallel to it) fails every comparison and so
+        // leaves that bound open: the box counts as entered, which is the conservative answer.
+        double n = nx > 0 ? nx : 0;
+        n = ny > n ? ny : n;
+        n = nz > n ? nz : n;
+        double f = fx < tMax ? fx : tMax;
+        f = fy < f ? fy : f;
+        f = fz < f ? fz : f;
+        return n <= f ? n : Double.POSITIVE_INFINITY;
+    }
+
+    /** The mesh triangle of entry {@code i}, tested on the hierarchy's copy of its vertices. */
+    private double triangle(Ray ray, double tMax, int i) {
+        double[] v = entryVertices;
+        int k = 9 * i;
+        return Watertight.intersect(ray, tMax, v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4], v[k + 5],
+                v[k + 6], v[k + 7], v[k + 8]);
+    }
+
+    /** A traversal stack per thread: nodes to visit and the distances at which the ray enters them. */
+    private static final class Stack {
+        int[] node = new int[64];
+        double[] entry = new double[64];
+
+        Stack ensure(int depth) {
+            if (node.length < depth + 1) {
+                node = new int[depth + 1];
+                entry = new double[depth + 1];
+            }
+            return this;
+        }
+    }
+
+    private static final ThreadLocal<Stack> STACK = ThreadLocal.withInitial(Stack::new);
+
+    @Override
+    public Hit closestHit(Ray ray, double tMax) {
+        // best: nearest distance so far; lim: the bound handed to tests, one ulp beyond best once
+        // a hit is known, so that a tie at exactly best is still seen (and settled by index).
+        double best = tMax, lim = tMax;
+        int bestShape = -1, bestPrim = -1;
+        for (int s : unbounded) {
+            double t = shapes[s].intersect(ray, lim, 0);
+            if (t < best || (t == best && bestShape >= 0 && s < bestShape)) {
+                best = t;
+                lim = Math.nextUp(t);
+                bestShape = s;
+                bestPrim = 0;
+            }
+        }
+        if (nodeCount == 0) {
+            return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
+        }
+        double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
+        boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
+        if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, lim) == Double.POSITIVE_INFINITY) {
+            return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
+        }
+        Stack st = STACK.get().ensure(depth);
+        int[] stack = st.node;
+        double[] entry = st.entry;
+        float[] nd = nodes;
+        int sp = 0;
+        int node = 0;
+        while (true) {
+            int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
+            int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
+            if (c > 0) {
+                for (int i = l; i < l + c; i++) {
+                    int s = entryShape[i], p = entryPrimitive[i];
+                    double t = meshes[s] != null ? triangle(ray, lim, i) : shapes[s].intersect(ray, lim, p);
+                    if (t < best || (t == best && bestShape >= 0 && (s < bestShape || (s == bestShape && p < bestPrim)))) {
+                        best = t;
+                        lim = Math.nextUp(t);
+                        bestShape = s;
+                        bestPrim = p;
+                    }
+                }
+            } else {
+                double tl = enter(l, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
+                double tr = enter(l + 1, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
+                if (tl != Double.POSITIVE_INFINITY) {
+                    if (tr != Double.POSITIVE_INFINITY) {
+                        // Both: the nearer now, the farther later (unless a hit comes before it).
+                        if (tl <= tr) {
+                            stack[sp] = l + 1;
+                            entry[sp++] = tr;
+                            node = l;
+                        } else {
+                            stack[sp] = l;
+                            entry[sp++] = tl;
+                            node = l + 1;
+                        }
+                    } else {
+                        node = l;
+                    }
+                    continue;
+                } else if (tr != Double.POSITIVE_INFINITY) {
+                    node = l + 1;
+                    continue;
+                }
+            }
+            // Pop the next node that the ray still enters before the nearest hit.
+            do {
+                if (sp == 0) {
+                    return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
+                }
+                node = stack[--sp];
+            } while (!(entry[sp] < lim));
+        }
+    }
+
+    @Override
+    public boolean occluded(Ray ray, double tMax) {
+        for (int s : unbounded) {
+            if (shapes[s].intersect(ray, tMax, 0) < tMax) {
+                return true;
+            }
+        }
+        if (nodeCount == 0) {
+            return false;
+        }
+        double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
+        boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
+        if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) == Double.POSITIVE_INFINITY) {
+            return false;
+        }
+        int[] stack = STACK.get().ensure(depth).node;
+        float[] nd = nodes;
+        int sp = 0;
+        int node = 0;
+        while (true) {
+            int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
+            int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
+            if (c > 0) {
+                for (int i = l; i < l + c; i++) {
+                    int s = entryShape[i];
+                    double t = meshes[s] != null ? triangle(ray, tMax, i) : shapes[s].intersect(ray, tMax, entryPrimitive[i]);
+                    if (t < tMax) {
+                        return true;
+                    }
+                }
+            } else {
+                boolean hl = enter(l, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) != Double.POSITIVE_INFINITY;
+                boolean hr = enter(l + 1, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) != Double.POSITIVE_INFINITY;
+                if (hl) {
+                    if (hr) {
+                        stack[sp++] = l + 1;
+                    }
+                    node = l;
+                    continue;
+                } else if (hr) {
+                    node = l + 1;
+                    continue;
+                }
+            }
+            if (sp == 0) {
+                return false;
+            }
+            node = stack[--sp];
+        }
+    }
+
+    // ---------------------------------------------------------------- figures
+
+    /** Number of nodes, interior and leaves. */
+    public int nodeCount() {
+        return nodeCount;
+    }
+
+    /** Number of (shape, primitive) entries in the leaves. */
+    public int entryCount() {
+        return entryShape.length;
+    }
+
+    /** Length of the longest path from the root to a leaf, in nodes. */
+    public int depth() {
+        return depth;
+    }
+
+    /** Wall-clock time the build took, in nanoseconds. */
+    public long buildNanos() {
+        return buildNanos;
+    }
+
+    /** Bytes held by the hierarchy's arrays (nodes and entries; not the shapes). */
+    public long memoryBytes() {
+        return 4L * nodes.length + 4L * entryShape.length
+                + 4L * entryPrimitive.length + 8L * entryVertices.length;
+    }
+
+    @Override
+    public String toString() {
+        return "Bvh[" + entryCount() + " entries, " + nodeCount + " nodes, depth " + depth
+                + ", " + unbounded.length + " unbounded]";
+    }
+}
