@@ -23,6 +23,7 @@ import raytracer.mesh.ObjReader;
 import raytracer.math.Rgb;
 import raytracer.math.Vec3;
 import raytracer.scene.Camera;
+import raytracer.scene.Cutoff;
 import raytracer.scene.RenderSettings;
 import raytracer.scene.Scene;
 import raytracer.scene.SceneObject;
@@ -43,7 +44,7 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
 
     static final List<String> IMAGE_FIELDS = List.of("width", "height");
     static final List<String> CAMERA_FIELDS = List.of("distance", "fov", "position", "look_at", "up");
-    static final List<String> RENDER_FIELDS = List.of("depth", "samples");
+    static final List<String> RENDER_FIELDS = List.of("depth", "samples", "adaptive", "max_samples", "cutoff");
     static final List<String> LIGHT_FIELDS = List.of("direction", "intensity");
     static final List<String> MATERIAL_FIELDS = List.of("color", "kd", "ks", "n");
     static final List<String> SPHERE_FIELDS = List.of("center", "radius", "material", "scale", "rotate", "translate");
@@ -65,6 +66,9 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
     private int height = RenderSettings.DEFAULT_HEIGHT;
     private int depth = RenderSettings.DEFAULT.depth();
     private int samples = RenderSettings.DEFAULT.samples();
+    private double adaptive = RenderSettings.DEFAULT.adaptiveThreshold();
+    private int maxSamples = RenderSettings.DEFAULT.maxSamples();
+    private Cutoff cutoff = RenderSettings.DEFAULT.cutoff();
     private Camera camera = Scene.DEFAULT_CAMERA;
     private Rgb ambient = Rgb.BLACK;
     private Rgb background = Rgb.BLACK;
@@ -103,7 +107,8 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
         if (!log.isEmpty()) {
             return null;
         }
-        RenderSettings settings = RenderSettings.DEFAULT.withSize(width, height).withDepth(depth).withSamples(samples);
+        RenderSettings settings = RenderSettings.DEFAULT.withSize(width, height).withDepth(depth)
+                .withSampling(samples, adaptive, maxSamples).withCutoff(cutoff);
         return new Scene(settings, camera, ambient, background, lights, objects);
     }
 
@@ -128,9 +133,23 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
         Fields f = fields(ctx.RENDER(), ctx.body(), RENDER_FIELDS);
         Integer d = f.integer("depth", RenderSettings.DEFAULT.depth(), 0, RenderSettings.MAX_DEPTH);
         Integer s = f.integer("samples", RenderSettings.DEFAULT.samples(), 1, RenderSettings.MAX_SAMPLES);
+        Double a = f.number("adaptive", RenderSettings.ADAPTIVE_OFF, v -> v >= 0 && v <= 1, "must lie in [0, 1] (0: off)");
+        Integer m = f.integer("max_samples", RenderSettings.DEFAULT_MAX_SAMPLES, 1, RenderSettings.MAX_SAMPLES);
+        Cutoff c = f.cutoff("cutoff", RenderSettings.DEFAULT_CUTOFF);
+        if (f.ok() && a > 0 && m < s) {
+            String message = "max_samples must be at least samples (" + s + ") with adaptive sampling, found " + m;
+            if (f.has("max_samples")) {
+                f.errorAtValue("max_samples", message);
+            } else {
+                f.errorAtKey("adaptive", message + " (the default)");
+            }
+        }
         if (first && f.ok()) {
             depth = d;
             samples = s;
+            adaptive = a;
+            maxSamples = m;
+            cutoff = c;
         }
         return null;
     }
