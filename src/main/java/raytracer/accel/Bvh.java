@@ -706,30 +706,38 @@ public final class Bvh implements Intersector {
         }
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
         boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
-        if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, lim) == Double.POSITIVE_INFINITY) {
-            return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
-        }
         Stack st = STACK.get().ensure(depth);
         int[] stack = st.node;
         double[] entry = st.entry;
         float[] nd = nodes;
-        int sp = 0;
-        int node = 0;
-        while (true) {
-            int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
-            int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
-            if (c > 0) {
-                for (int i = l; i < l + c; i++) {
-                    int s = entryShape[i], p = entryPrimitive[i];
-                    double t = meshes[s] != null ? triangle(ray, lim, i) : shapes[s].intersect(ray, lim, p);
-                    if (t < best || (t == best && bestShape >= 0 && (s < bestShape || (s == bestShape && p < bestPrim)))) {
-                        best = t;
-                        lim = Math.nextUp(t);
-                        bestShape = s;
-                        bestPrim = p;
+        // The root goes on the stack like any other node, so that a ray missing the whole tree
+        // takes the same path as one whose last pushed node lies beyond its hit: one branch,
+        // which the JIT sees taken both ways from the first rays on.
+        stack[0] = 0;
+        entry[0] = enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
+        int sp = 1;
+        while (sp > 0) {
+            // Pop the next node that the ray still enters before the nearest hit.
+            int node = stack[--sp];
+            if (!(entry[sp] < lim)) {
+                continue;
+            }
+            while (true) {
+                int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
+                int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
+                if (c > 0) {
+                    for (int i = l; i < l + c; i++) {
+                        int s = entryShape[i], p = entryPrimitive[i];
+                        double t = meshes[s] != null ? triangle(ray, lim, i) : shapes[s].intersect(ray, lim, p);
+                        if (t < best || (t == best && bestShape >= 0 && (s < bestShape || (s == bestShape && p < bestPrim)))) {
+                            best = t;
+                            lim = Math.nextUp(t);
+                            bestShape = s;
+                            bestPrim = p;
+                        }
                     }
+                    break;
                 }
-            } else {
                 double tl = enter(l, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
                 double tr = enter(l + 1, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
                 if (tl != Double.POSITIVE_INFINITY) {
@@ -747,20 +755,14 @@ public final class Bvh implements Intersector {
                     } else {
                         node = l;
                     }
-                    continue;
                 } else if (tr != Double.POSITIVE_INFINITY) {
                     node = l + 1;
-                    continue;
+                } else {
+                    break;
                 }
             }
-            // Pop the next node that the ray still enters before the nearest hit.
-            do {
-                if (sp == 0) {
-                    return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
-                }
-                node = stack[--sp];
-            } while (!(entry[sp] < lim));
         }
+        return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
     }
 
     @Override
@@ -775,25 +777,29 @@ public final class Bvh implements Intersector {
         }
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
         boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
+        int[] stack = STACK.get().ensure(depth).node;
+        float[] nd = nodes;
+        // As in closestHit, the root is the first node popped; nodes are pushed only when entered.
         if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) == Double.POSITIVE_INFINITY) {
             return false;
         }
-        int[] stack = STACK.get().ensure(depth).node;
-        float[] nd = nodes;
-        int sp = 0;
-        int node = 0;
-        while (true) {
-            int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
-            int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
-            if (c > 0) {
-                for (int i = l; i < l + c; i++) {
-                    int s = entryShape[i];
-                    double t = meshes[s] != null ? triangle(ray, tMax, i) : shapes[s].intersect(ray, tMax, entryPrimitive[i]);
-                    if (t < tMax) {
-                        return true;
+        stack[0] = 0;
+        int sp = 1;
+        while (sp > 0) {
+            int node = stack[--sp];
+            while (true) {
+                int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
+                int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
+                if (c > 0) {
+                    for (int i = l; i < l + c; i++) {
+                        int s = entryShape[i];
+                        double t = meshes[s] != null ? triangle(ray, tMax, i) : shapes[s].intersect(ray, tMax, entryPrimitive[i]);
+                        if (t < tMax) {
+                            return true;
+                        }
                     }
+                    break;
                 }
-            } else {
                 boolean hl = enter(l, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) != Double.POSITIVE_INFINITY;
                 boolean hr = enter(l + 1, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) != Double.POSITIVE_INFINITY;
                 if (hl) {
@@ -801,17 +807,14 @@ public final class Bvh implements Intersector {
                         stack[sp++] = l + 1;
                     }
                     node = l;
-                    continue;
                 } else if (hr) {
                     node = l + 1;
-                    continue;
+                } else {
+                    break;
                 }
             }
-            if (sp == 0) {
-                return false;
-            }
-            node = stack[--sp];
         }
+        return false;
     }
 
     // ---------------------------------------------------------------- figures
