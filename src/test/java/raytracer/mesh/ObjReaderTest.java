@@ -168,6 +168,7 @@ class ObjReaderTest {
         "cube.obj, 12, 8",
         "negative_indices.obj, 12, 8",
         "polygonfaces.obj, 3, 5",
+        "stanford-bunny-subdiv2.obj.gz, 1111216, 557164",
     })
     void sharedModelsLoadWithTheirKnownCounts(String name, int triangles, int vertices) throws Exception {
         Path file = MODELS.resolve(name);
