@@ -11,8 +11,23 @@ import raytracer.math.Vec3;
  * {@code c = |f|^2 - r^2} is computed as {@code (|f| - r)(|f| + r)}; and the two roots come from
  * the stable pair {@code q}, {@code c/q}, so that neither is the difference of nearly equal
  * numbers.
+ *
+ * <p>A ray whose origin lies on the surface (to within the rounding error of {@code c}) has the
+ * origin itself as one root; that root is never reported, so a ray leaving the surface outward
+ * hits nothing and one leaving it inward hits the far side. A ray starting inside hits the far
+ * side; a tangent ray hits at the tangent point or misses, and no input gives NaN.
  */
 public final class Sphere implements Shape {
+
+    /**
+     * Bound on the rounding error of {@code c = (|f| - r)(|f| + r)}, relative to
+     * {@code |f| (|f| + r)}: the computed {@code |f|} carries at most 3.5 ulps (the subtraction
+     * {@code f = o - centre}, the squares, the sum and the square root), which gives an error of
+     * {@code c} below {@code 3.5 u |f| (|f| + r) + 6.5 u |c|} with {@code u = 2^-53}; 16 u covers
+     * both terms with room to spare. A ray origin within about {@code 8 u r} of the surface is
+     * therefore treated as lying on it.
+     */
+    static final double C_ROUNDING = 0x1p-49;
 
     private final Vec3 center;
     private final double radius;
@@ -53,9 +68,14 @@ public final class Sphere implements Shape {
         }
         double flen = Math.sqrt(fx * fx + fy * fy + fz * fz);
         double c = (flen - radius) * (flen + radius);
+        // q is the root of larger magnitude, -b - sign(b) sqrt(disc): a sum of two terms of one sign.
         double q = -(b + Math.copySign(Math.sqrt(disc), b));
-        if (q == 0) { // tangent at the origin itself: no hit with t > 0
-            return Double.POSITIVE_INFINITY;
+        if (Math.abs(c) <= C_ROUNDING * flen * (flen + radius)) {
+            // The origin lies on the surface as far as rounding can tell (|c| is within its error
+            // bound). The small root c/q is then the origin itself, whatever sign rounding gave
+            // it: a ray leaving the surface outward has no hit, one leaving it inward meets the
+            // far side at q.
+            return q > 0 && q < tMax ? q : Double.POSITIVE_INFINITY;
         }
         double t0 = c / q, t1 = q;
         double near = Math.min(t0, t1), far = Math.max(t0, t1);
@@ -65,7 +85,7 @@ public final class Sphere implements Shape {
         if (far > 0 && far < tMax) {
             return far;
         }
-        return Double.POSITIVE_INFINITY;
+        return Double.POSITIVE_INFINITY; // also NaN, which finite inputs cannot produce
     }
 
     @Override

@@ -7,16 +7,24 @@ import raytracer.math.Vec3;
  *
  * <p>The intersection is the watertight test of Woop, Benthin and Wald (JCGT 2(1), 2013): the
  * vertices are translated to the ray origin and sheared so that the ray runs along +z, then the
- * three 2D edge functions decide inside or outside. An edge shared by two triangles is evaluated
- * from the same transformed vertices in both, so its edge function is exactly negated in the
- * other triangle: no ray slips between them, whatever the rounding.
+ * three 2D edge functions decide inside or outside, with exact signs and a consistent rule for
+ * rays exactly on an edge: a ray never slips between two triangles that share an edge or a
+ * vertex, and never hits both (see {@link Watertight}).
+ *
+ * <p>The hit point is interpolated from the vertices rather than taken as {@code o + t d}, so
+ * that its error is a few ulps of the vertices' magnitude whatever the ray's length.
  */
 public final class Triangle implements Shape {
 
     /**
-     * Smallest accepted ratio {@code |e1 x e2| / (|e1| |e2|)}, the sine of the triangle's smallest
-     * angle at vertex 0. Below it the three points are collinear to within rounding and the
-     * triangle has no well-defined normal. A needle of aspect ratio 1e6 has a sine near 1e-6.
+     * Smallest accepted sine of the triangle's largest angle. The normal is computed as the cross
+     * product of the two unit edges that meet at that angle, whose rounding error is a few ulps;
+     * the normal's direction is then known to {@code u / sine} radians ({@code u = 2^-53}). Below
+     * {@code 2^-40} (a direction error above {@code 2^-13} rad) the three points are collinear to
+     * within rounding and the triangle is rejected as degenerate. The test is the same whatever
+     * the order of the vertices, and needles pass easily: an isosceles needle of aspect ratio
+     * 1e6 has a largest angle near 90 degrees, a flat sliver of the same aspect ratio a sine near
+     * 4e-6.
      */
     public static final double MIN_SINE = 0x1p-40;
 
@@ -39,19 +47,31 @@ public final class Triangle implements Shape {
     }
 
     /**
-     * The unit normal {@code (v1 - v0) x (v2 - v0)} normalised, or {@code null} when the triangle is
-     * degenerate (see {@link #MIN_SINE}).
+     * The unit normal, oriented as {@code (v1 - v0) x (v2 - v0)}, or {@code null} when the
+     * triangle is degenerate: a vertex is not finite, two coincide, or the sine of the largest
+     * angle is not above {@link #MIN_SINE}.
      */
     public static Vec3 checkedNormal(Vec3 v0, Vec3 v1, Vec3 v2) {
-        Vec3 e1 = v1.minus(v0), e2 = v2.minus(v0);
-        double l1 = e1.length(), l2 = e2.length();
-        if (!(l1 > 0) || !(l2 > 0) || !Double.isFinite(l1) || !Double.isFinite(l2)) {
+        // The edges in cyclic order; the cross product of two consecutive ones has the orientation
+        // of (v1 - v0) x (v2 - v0).
+        Vec3 e0 = v1.minus(v0), e1 = v2.minus(v1), e2 = v0.minus(v2);
+        double l0 = e0.length(), l1 = e1.length(), l2 = e2.length();
+        if (!(l0 > 0 && l1 > 0 && l2 > 0) || !Double.isFinite(l0) || !Double.isFinite(l1) || !Double.isFinite(l2)) {
             return null;
         }
+        // The largest angle lies between the two edges other than the longest one.
+        Vec3 p, q;
+        double lp, lq;
+        if (l0 >= l1 && l0 >= l2) {
+            p = e1; lp = l1; q = e2; lq = l2;
+        } else if (l1 >= l2) {
+            p = e2; lp = l2; q = e0; lq = l0;
+        } else {
+            p = e0; lp = l0; q = e1; lq = l1;
+        }
         // Cross product of the unit edges: no overflow or underflow whatever the triangle's size.
-        Vec3 c = e1.times(1 / l1).cross(e2.times(1 / l2));
-        double s = c.length();
-        if (!(s > MIN_SINE)) {
+        Vec3 c = p.times(1 / lp).cross(q.times(1 / lq));
+        if (!(c.length() > MIN_SINE)) {
             return null;
         }
         return c.normalized();

@@ -3,7 +3,35 @@ package raytracer.geometry;
 /**
  * The watertight ray/triangle test of Woop, Benthin and Wald (JCGT 2(1), 2013), on raw
  * coordinates so that single triangles and the flat arrays of a mesh share one implementation.
- * Stateless.
+ * Stateless; safe to call from any thread.
+ *
+ * <h2>Why no ray slips between two triangles, and none hits both</h2>
+ * The vertices are translated to the ray origin and sheared so that the ray runs along +z
+ * (the shear constants are precomputed per ray in {@link Ray}); the ray then pierces the 2D
+ * plane at the origin, and three 2D edge functions decide on which side of each edge it passes.
+ * <ol>
+ * <li><b>Consistency.</b> A vertex shared by two triangles is transformed from the same doubles
+ * by the same operations, so both triangles see the same 2D point; the edge function of a
+ * shared edge {@code px qy - py qx} is then computed from the same numbers in both, and comes
+ * out exactly negated when the edge is listed the other way round.</li>
+ * <li><b>Exact signs.</b> Rounding is monotonic, so the computed difference of the two products
+ * never has the wrong sign: it is either right or zero. Where it is zero, it is recomputed with
+ * Kahan's fused-multiply-add form ({@link #exactDifference}), whose relative error is below 2
+ * ulps: its sign is the sign of the exact edge function of the transformed points, and it is
+ * zero only when that is exactly zero. (Woop et al. fall back to double precision from float
+ * for the same purpose.)</li>
+ * <li><b>Ties.</b> When an edge function is exactly zero the ray passes exactly through the edge,
+ * or through a vertex when two are. Counting such a ray as inside both triangles would count
+ * one crossing of the surface twice; counting it as outside both would open a crack. The tie
+ * is broken by evaluating the edge function at the pierce point pushed by an infinitesimal
+ * {@code (delta, delta eta)}, {@code 0 < eta << 1} (a symbolic perturbation, the same for every
+ * triangle the ray is tested against): the point is then inside the triangle when the edge's
+ * inward gradient {@code g} has {@code g.x > 0}, or {@code g.x == 0} and {@code g.y > 0}. That is
+ * the "top-left" rule of rasterisers, written for both windings. The two triangles of a shared
+ * edge have exactly opposite gradients, so exactly one of them takes the ray; around a shared
+ * vertex, exactly one triangle of the fan contains the perturbed point.</li>
+ * </ol>
+ * Together: over a closed mesh, each crossing of the surface is counted exactly once.
  */
 public final class Watertight {
 
@@ -15,9 +43,34 @@ public final class Watertight {
     }
 
     /**
+     * {@code a b - c d} with a relative error below 2 ulps (Kahan's algorithm; Jeannerod, Louvet
+     * and Muller, Math. Comp. 82, 2013), so with the sign of the exact value and zero only when
+     * the exact value is zero, barring underflow.
+     */
+    static double exactDifference(double a, double b, double c, double d) {
+        double cd = c * d;
+        double err = Math.fma(-c, d, cd); // cd - c d exactly
+        return Math.fma(a, b, -cd) + err;
+    }
+
+    /**
+     * Whether an edge function that is exactly zero at the ray counts as inside: the inward
+     * gradient of the edge ({@code (gx, gy)}, turned inward by the sign of {@code det}) must point
+     * to the side of the symbolic perturbation {@code (delta, delta eta)}.
+     */
+    private static boolean ownsTie(double gx, double gy, double det) {
+        if (det < 0) {
+            gx = -gx;
+            gy = -gy;
+        }
+        return gx > 0 || (gx == 0 && gy > 0);
+    }
+
+    /**
      * The parameter {@code t} with {@code 0 < t < tMax} at which the ray meets the triangle
-     * {@code (a, b, c)}, or {@link Double#POSITIVE_INFINITY}. A ray through an edge or a vertex
-     * hits (edge functions of zero count as inside), a ray in the triangle's plane does not.
+     * {@code (a, b, c)}, or {@link Double#POSITIVE_INFINITY}; never NaN. Either winding is hit.
+     * A ray through a shared edge or vertex of a closed mesh hits exactly one of the triangles
+     * around it (see the class comment); a ray in the triangle's plane does not hit it.
      */
     public static double intersect(Ray ray, double tMax,
                                    double ax, double ay, double az,
@@ -33,24 +86,41 @@ public final class Watertight {
         double axs = pick(kx, ax, ay, az) - ray.sx * akz, ays = pick(ky, ax, ay, az) - ray.sy * akz;
         double bxs = pick(kx, bx, by, bz) - ray.sx * bkz, bys = pick(ky, bx, by, bz) - ray.sy * bkz;
         double cxs = pick(kx, cx, cy, cz) - ray.sx * ckz, cys = pick(ky, cx, cy, cz) - ray.sy * ckz;
-        // Edge functions (twice the signed areas seen from the ray).
+        // Edge functions (twice the signed areas seen from the ray), with exact signs.
         double u = cxs * bys - cys * bxs;
         double v = axs * cys - ays * cxs;
         double w = bxs * ays - bys * axs;
+        if (u == 0) {
+            u = exactDifference(cxs, bys, cys, bxs);
+        }
+        if (v == 0) {
+            v = exactDifference(axs, cys, ays, cxs);
+        }
+        if (w == 0) {
+            w = exactDifference(bxs, ays, bys, axs);
+        }
         if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) {
             return Double.POSITIVE_INFINITY;
         }
+        // The terms have one sign, so det has it too, without cancellation.
         double det = u + v + w;
         if (det == 0) { // the ray lies in the triangle's plane, or the triangle is seen edge-on
             return Double.POSITIVE_INFINITY;
         }
-        double t = (u * ray.sz * akz + v * ray.sz * bkz + w * ray.sz * ckz) / det;
+        if ((u == 0 && !ownsTie(cys - bys, bxs - cxs, det))
+                || (v == 0 && !ownsTie(ays - cys, cxs - axs, det))
+                || (w == 0 && !ownsTie(bys - ays, axs - bxs, det))) {
+            return Double.POSITIVE_INFINITY;
+        }
+        // t is the barycentric mean of the sheared depths: it lies between the vertices' depths.
+        double sz = ray.sz;
+        double t = (u * (sz * akz) + v * (sz * bkz) + w * (sz * ckz)) / det;
         return t > 0 && t < tMax ? t : Double.POSITIVE_INFINITY;
     }
 
     /**
      * Barycentric weights of vertices {@code a, b, c} of the point where the ray meets the
-     * triangle's plane (the ray is assumed to hit the triangle).
+     * triangle's plane (the ray is assumed to hit the triangle). They sum to 1 up to rounding.
      */
     public static double[] barycentrics(Ray ray,
                                         double ax, double ay, double az,
