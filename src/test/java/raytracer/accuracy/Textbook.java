@@ -53,6 +53,11 @@ final class Textbook {
 
     /** The textbook quadratic: both roots from {@code (-b -+ sqrt(b^2 - 4ac)) / 2a}, then {@code t > T_MIN}. */
     static double sphere(Ray ray, double tMax, double cx, double cy, double cz, double r) {
+        return sphere(ray, tMax, cx, cy, cz, r, T_MIN);
+    }
+
+    /** The textbook quadratic with a chosen {@code tMin} (0: no epsilon at all). */
+    static double sphere(Ray ray, double tMax, double cx, double cy, double cz, double r, double tMin) {
         double fx = ray.ox - cx, fy = ray.oy - cy, fz = ray.oz - cz;
         double a = ray.dx * ray.dx + ray.dy * ray.dy + ray.dz * ray.dz;
         double b = 2 * (fx * ray.dx + fy * ray.dy + fz * ray.dz);
@@ -63,10 +68,10 @@ final class Textbook {
         }
         double s = Math.sqrt(disc);
         double t0 = (-b - s) / (2 * a), t1 = (-b + s) / (2 * a);
-        if (t0 > T_MIN && t0 < tMax) {
+        if (t0 > tMin && t0 < tMax) {
             return t0;
         }
-        if (t1 > T_MIN && t1 < tMax) {
+        if (t1 > tMin && t1 < tMax) {
             return t1;
         }
         return Double.POSITIVE_INFINITY;
