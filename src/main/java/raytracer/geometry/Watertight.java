@@ -32,8 +32,19 @@ package raytracer.geometry;
  * vertex, exactly one triangle of the fan contains the perturbed point.</li>
  * </ol>
  * Together: over a closed mesh, each crossing of the surface is counted exactly once.
+ *
+ * <p>A hit is kept only if its {@code t} is positive beyond a conservative bound on its rounding
+ * error: the origin of a ray that starts on the triangle does not count as a hit, and neither
+ * does a triangle that the ray sees edge-on to within rounding (its projected area is then
+ * rounding noise, and so would be the hit point).
  */
 public final class Watertight {
+
+    /** Unit roundoff of double precision. */
+    private static final double U = 0x1p-53;
+    /** {@code gamma(n) = n u / (1 - n u)}, the bound on the relative error of n roundings. */
+    private static final double GAMMA2 = 2 * U / (1 - 2 * U), GAMMA3 = 3 * U / (1 - 3 * U),
+            GAMMA5 = 5 * U / (1 - 5 * U);
 
     private Watertight() {
     }
@@ -112,10 +123,26 @@ public final class Watertight {
                 || (w == 0 && !ownsTie(bys - ays, axs - bxs, det))) {
             return Double.POSITIVE_INFINITY;
         }
-        // t is the barycentric mean of the sheared depths: it lies between the vertices' depths.
+        // t is the barycentric mean of the sheared depths (it lies between the vertices' depths).
         double sz = ray.sz;
-        double t = (u * (sz * akz) + v * (sz * bkz) + w * (sz * ckz)) / det;
-        return t > 0 && t < tMax ? t : Double.POSITIVE_INFINITY;
+        double azs = sz * akz, bzs = sz * bkz, czs = sz * ckz;
+        double t = (u * azs + v * bzs + w * czs) / det;
+        if (!(t > 0 && t < tMax)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        // Keep t only if it is positive beyond its rounding error (pbrt-v4, section 6.8.7): a
+        // bound on the error of the sheared coordinates (translation, shear: 5 roundings in x and
+        // y, 3 in z), carried through the edge functions and the division. This rejects a ray
+        // that starts on the triangle, and one that lies in its plane to within rounding, whose
+        // tiny det makes the barycentric t meaningless.
+        double maxX = Math.max(Math.abs(axs), Math.max(Math.abs(bxs), Math.abs(cxs)));
+        double maxY = Math.max(Math.abs(ays), Math.max(Math.abs(bys), Math.abs(cys)));
+        double maxZ = Math.max(Math.abs(azs), Math.max(Math.abs(bzs), Math.abs(czs)));
+        double maxE = Math.max(Math.abs(u), Math.max(Math.abs(v), Math.abs(w)));
+        double errX = GAMMA5 * (maxX + maxZ), errY = GAMMA5 * (maxY + maxZ), errZ = GAMMA3 * maxZ;
+        double errE = 2 * (GAMMA2 * maxX * maxY + errY * maxX + errX * maxY);
+        double errT = 3 * (GAMMA3 * maxE * maxZ + errE * maxZ + errZ * maxE) / Math.abs(det);
+        return t > errT ? t : Double.POSITIVE_INFINITY;
     }
 
     /**

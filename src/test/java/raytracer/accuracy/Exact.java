@@ -77,6 +77,19 @@ final class Exact {
         return dot.divide(len, MC);
     }
 
+    /**
+     * Signed distance of a point from the plane through the triangle's three vertices, to 60
+     * digits.
+     */
+    static BigDecimal triangleDistance(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+        BigDecimal[] e1 = sub(b, a), e2 = sub(c, a), s = sub(p, a);
+        BigDecimal nx = e1[1].multiply(e2[2]).subtract(e1[2].multiply(e2[1]));
+        BigDecimal ny = e1[2].multiply(e2[0]).subtract(e1[0].multiply(e2[2]));
+        BigDecimal nz = e1[0].multiply(e2[1]).subtract(e1[1].multiply(e2[0]));
+        BigDecimal len = nx.pow(2).add(ny.pow(2)).add(nz.pow(2)).sqrt(MC);
+        return s[0].multiply(nx).add(s[1].multiply(ny)).add(s[2].multiply(nz)).divide(len, MC);
+    }
+
     private static BigDecimal[] sub(Vec3 p, Vec3 q) {
         return new BigDecimal[] {bd(p.x()).subtract(bd(q.x())), bd(p.y()).subtract(bd(q.y())), bd(p.z()).subtract(bd(q.z()))};
     }
