@@ -19,6 +19,9 @@ public final class Plane implements Shape {
         if (!point.isFinite()) {
             throw new IllegalArgumentException("plane point must be finite: " + point);
         }
+        if (!GeometryRange.contains(point)) {
+            throw new IllegalArgumentException("plane point must not exceed " + GeometryRange.MAX + " in magnitude");
+        }
         if (!normal.isFinite() || normal.isZero()) {
             throw new IllegalArgumentException("plane normal must be a non-zero finite vector: " + normal);
         }

@@ -40,6 +40,10 @@ public final class Sphere implements Shape {
         if (!(radius > 0) || !Double.isFinite(radius)) {
             throw new IllegalArgumentException("sphere radius must be a positive finite number: " + radius);
         }
+        if (!GeometryRange.contains(center) || !GeometryRange.contains(radius)) {
+            throw new IllegalArgumentException("sphere centre and radius must not exceed " + GeometryRange.MAX
+                    + " in magnitude");
+        }
         this.center = center;
         this.radius = radius;
         this.cx = center.x();

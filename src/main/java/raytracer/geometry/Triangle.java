@@ -35,6 +35,10 @@ public final class Triangle implements Shape {
         if (!v0.isFinite() || !v1.isFinite() || !v2.isFinite()) {
             throw new IllegalArgumentException("triangle vertices must be finite");
         }
+        if (!GeometryRange.contains(v0) || !GeometryRange.contains(v1) || !GeometryRange.contains(v2)) {
+            throw new IllegalArgumentException("triangle vertices must not exceed " + GeometryRange.MAX
+                    + " in magnitude");
+        }
         Vec3 n = checkedNormal(v0, v1, v2);
         if (n == null) {
             throw new IllegalArgumentException("degenerate triangle: its vertices are collinear or coincide");

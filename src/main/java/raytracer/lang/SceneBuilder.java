@@ -12,6 +12,7 @@ import org.antlr.v4.runtime.Token;
 import org.antlr.v4.runtime.tree.ErrorNode;
 import org.antlr.v4.runtime.tree.ParseTree;
 import org.antlr.v4.runtime.tree.TerminalNode;
+import raytracer.geometry.GeometryRange;
 import raytracer.geometry.Plane;
 import raytracer.geometry.Shape;
 import raytracer.geometry.Sphere;
@@ -154,15 +155,17 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
         if (position == null || lookAt == null || up == null) {
             return null;
         }
+        inRange(f, "position", position);
+        if (f.has("look_at")) {
+            inRange(f, "look_at", lookAt);
+        }
+        if (!f.ok()) {
+            return null;
+        }
         Vec3 view = lookAt.minus(position);
         if (view.isZero()) {
             f.errorAtValue(f.has("look_at") ? "look_at" : "position",
                     "camera position and look_at coincide: the camera has no view direction");
-            return null;
-        }
-        if (!view.isFinite()) {
-            f.errorAtValue(f.has("look_at") ? "look_at" : "position",
-                    "camera position and look_at are too far apart: their difference overflows");
             return null;
         }
         // The test of the Camera constructor: |forward x up| of the unit vectors.
@@ -190,6 +193,9 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
             }
         }
         Double d = f.number("distance", Scene.DEFAULT_CAMERA_DISTANCE, v -> v > 0, "must be positive");
+        if (d != null && !GeometryRange.contains(d)) {
+            f.errorAtValue("distance", "distance" + OUT_OF_RANGE);
+        }
         if (d == null || fov == null || !f.ok()) {
             return null;
         }
@@ -307,6 +313,10 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
         Vec3 center = f.vector("center", null, false);
         Double radius = f.number("radius", null, v -> v > 0, "must be positive");
         Material m = f.material("material", MATERIAL_DEFAULTS, this);
+        inRange(f, "center", center);
+        if (radius != null && !GeometryRange.contains(radius)) {
+            f.errorAtValue("radius", "radius" + OUT_OF_RANGE);
+        }
         if (f.ok()) {
             add(f, "sphere", () -> new Sphere(center, radius), m);
         }
@@ -319,6 +329,7 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
         Vec3 point = f.vector("point", null, false);
         Vec3 normal = f.vector("normal", null, true);
         Material m = f.material("material", MATERIAL_DEFAULTS, this);
+        inRange(f, "point", point);
         if (f.ok()) {
             add(f, "plane", () -> new Plane(point, normal), m);
         }
@@ -330,7 +341,9 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
         Fields f = fields(ctx.TRIANGLE(), ctx.body(), TRIANGLE_FIELDS);
         List<Vec3> v = f.vectors("vertices", 3);
         Material m = f.material("material", MATERIAL_DEFAULTS, this);
-        if (v != null && Triangle.checkedNormal(v.get(0), v.get(1), v.get(2)) == null) {
+        if (v != null && !v.stream().allMatch(GeometryRange::contains)) {
+            f.errorAtKey("vertices", "vertices" + OUT_OF_RANGE);
+        } else if (v != null && Triangle.checkedNormal(v.get(0), v.get(1), v.get(2)) == null) {
             f.errorAtKey("vertices", "degenerate triangle: its vertices are collinear or coincide");
         }
         if (f.ok()) {
@@ -347,6 +360,16 @@ final class SceneBuilder extends SceneLanguageBaseVisitor<Void> implements Field
     }
 
     // ------------------------------------------------------------------------------ helpers
+
+    private static final String OUT_OF_RANGE = " is out of the geometry's range: coordinates and lengths must not "
+            + "exceed 1e100 in magnitude";
+
+    /** Reports a point beyond {@link GeometryRange#MAX}, under its value. */
+    private static void inRange(Fields f, String name, Vec3 v) {
+        if (v != null && !GeometryRange.contains(v)) {
+            f.errorAtValue(name, name + OUT_OF_RANGE);
+        }
+    }
 
     private Fields fields(TerminalNode keyword, SceneLanguageParser.BodyContext body, List<String> allowed) {
         return new Fields(keyword.getText(), keyword.getSymbol(), body, allowed, values, log);

@@ -188,8 +188,9 @@ class SceneErrorsTest {
                 error("camera { position [[<0, 0, 0>]] }",
                         "camera position and look_at coincide: the camera has no view direction"),
                 error("camera { position <0, 0, 5> up [[<0, 0, -2>]] }", "up is parallel to the view direction"),
-                error("camera { position <1e308, 0, 0> look_at [[<-1e308, 0, 0>]] }",
-                        "camera position and look_at are too far apart: their difference overflows"),
+                error("camera { position [[<1e308, 0, 0>]] look_at <0, 0, 0> }",
+                        "position is out of the geometry's range: coordinates and lengths must not exceed 1e100 "
+                        + "in magnitude"),
                 error("camera { position [[<0, 5, 0>]] }",
                         "the view direction is parallel to the default up <0, 1, 0>: give an up field"),
                 error("camera { position <0, 0, 5> up [[<0, 0, 0>]] }", "up must not be the zero vector"),
