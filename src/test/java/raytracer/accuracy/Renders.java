@@ -26,6 +26,11 @@ final class Renders {
         return TextbookTracer.render(Textbook.of(scene));
     }
 
+    /** The same with no epsilon at all: hits at any t > 0 count. */
+    static Image textbookWithoutEpsilon(Scene scene) {
+        return TextbookTracer.render(Textbook.of(scene, 0));
+    }
+
     /** The project's renderer with textbook shapes: primary-ray cases (not checked). */
     static Image textbookShapes(Scene scene) {
         RenderJob.Result result = Renderer.render(Textbook.of(scene), 2);

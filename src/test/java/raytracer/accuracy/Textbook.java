@@ -33,20 +33,29 @@ final class Textbook {
 
     /** The same scene with every sphere, plane and triangle replaced by its textbook version. */
     static Scene of(Scene scene) {
+        return of(scene, T_MIN);
+    }
+
+    /** The same, with the textbook methods accepting hits at {@code t > tMin} (0: no epsilon). */
+    static Scene of(Scene scene, double tMin) {
         return new Scene(scene.settings(), scene.camera(), scene.ambient(), scene.background(), scene.lights(),
                 scene.objects().stream()
-                        .map(o -> new SceneObject(o.kind(), of(o.shape()), o.material())).toList());
+                        .map(o -> new SceneObject(o.kind(), of(o.shape(), tMin), o.material())).toList());
     }
 
     static Shape of(Shape shape) {
+        return of(shape, T_MIN);
+    }
+
+    static Shape of(Shape shape, double tMin) {
         if (shape instanceof Sphere s) {
-            return new TextbookSphere(s.center(), s.radius());
+            return new TextbookSphere(s.center(), s.radius(), tMin);
         }
         if (shape instanceof Plane p) {
-            return new TextbookPlane(p.point(), p.normal());
+            return new TextbookPlane(p.point(), p.normal(), tMin);
         }
         if (shape instanceof Triangle t) {
-            return new TextbookTriangle(t.v0(), t.v1(), t.v2());
+            return new TextbookTriangle(t.v0(), t.v1(), t.v2(), tMin);
         }
         throw new IllegalArgumentException("no textbook version of " + shape);
     }
@@ -79,6 +88,10 @@ final class Textbook {
 
     /** Moller-Trumbore, rejecting {@code |det| < DET_EPSILON}, then {@code t > T_MIN}. */
     static double triangle(Ray ray, double tMax, Vec3 v0, Vec3 v1, Vec3 v2) {
+        return triangle(ray, tMax, v0, v1, v2, T_MIN);
+    }
+
+    static double triangle(Ray ray, double tMax, Vec3 v0, Vec3 v1, Vec3 v2, double tMin) {
         double e1x = v1.x() - v0.x(), e1y = v1.y() - v0.y(), e1z = v1.z() - v0.z();
         double e2x = v2.x() - v0.x(), e2y = v2.y() - v0.y(), e2z = v2.z() - v0.z();
         double px = ray.dy * e2z - ray.dz * e2y, py = ray.dz * e2x - ray.dx * e2z, pz = ray.dx * e2y - ray.dy * e2x;
@@ -98,14 +111,18 @@ final class Textbook {
             return Double.POSITIVE_INFINITY;
         }
         double t = (e2x * qx + e2y * qy + e2z * qz) * inv;
-        return t > T_MIN && t < tMax ? t : Double.POSITIVE_INFINITY;
+        return t > tMin && t < tMax ? t : Double.POSITIVE_INFINITY;
     }
 
     /** The plane divided through: {@code t = (p - o).n / d.n}, then {@code t > T_MIN}. */
     static double plane(Ray ray, double tMax, Vec3 point, Vec3 n) {
+        return plane(ray, tMax, point, n, T_MIN);
+    }
+
+    static double plane(Ray ray, double tMax, Vec3 point, Vec3 n, double tMin) {
         double t = ((point.x() - ray.ox) * n.x() + (point.y() - ray.oy) * n.y() + (point.z() - ray.oz) * n.z())
                 / (ray.dx * n.x() + ray.dy * n.y() + ray.dz * n.z());
-        return t > T_MIN && t < tMax ? t : Double.POSITIVE_INFINITY;
+        return t > tMin && t < tMax ? t : Double.POSITIVE_INFINITY;
     }
 
     /** The textbook hit point {@code o + t d}, without reprojection. */
@@ -115,16 +132,17 @@ final class Textbook {
 
     static final class TextbookSphere implements Shape {
         final Vec3 c;
-        final double r;
+        final double r, tMin;
 
-        TextbookSphere(Vec3 c, double r) {
+        TextbookSphere(Vec3 c, double r, double tMin) {
             this.c = c;
             this.r = r;
+            this.tMin = tMin;
         }
 
         @Override
         public double intersect(Ray ray, double tMax, int primitive) {
-            return sphere(ray, tMax, c.x(), c.y(), c.z(), r);
+            return sphere(ray, tMax, c.x(), c.y(), c.z(), r, tMin);
         }
 
         @Override
@@ -141,15 +159,17 @@ final class Textbook {
 
     static final class TextbookPlane implements Shape {
         final Vec3 point, n;
+        final double tMin;
 
-        TextbookPlane(Vec3 point, Vec3 n) {
+        TextbookPlane(Vec3 point, Vec3 n, double tMin) {
             this.point = point;
             this.n = n;
+            this.tMin = tMin;
         }
 
         @Override
         public double intersect(Ray ray, double tMax, int primitive) {
-            return plane(ray, tMax, point, n);
+            return plane(ray, tMax, point, n, tMin);
         }
 
         @Override
@@ -165,17 +185,19 @@ final class Textbook {
 
     static final class TextbookTriangle implements Shape {
         final Vec3 v0, v1, v2, n;
+        final double tMin;
 
-        TextbookTriangle(Vec3 v0, Vec3 v1, Vec3 v2) {
+        TextbookTriangle(Vec3 v0, Vec3 v1, Vec3 v2, double tMin) {
             this.v0 = v0;
             this.v1 = v1;
             this.v2 = v2;
             this.n = v1.minus(v0).cross(v2.minus(v0)).normalized();
+            this.tMin = tMin;
         }
 
         @Override
         public double intersect(Ray ray, double tMax, int primitive) {
-            return triangle(ray, tMax, v0, v1, v2);
+            return triangle(ray, tMax, v0, v1, v2, tMin);
         }
 
         @Override

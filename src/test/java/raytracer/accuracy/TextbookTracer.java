@@ -14,9 +14,8 @@ import raytracer.shading.Material;
 /**
  * A textbook tracer of the reference model, for comparison only: same camera rays, same formula,
  * but secondary rays (shadow and mirror) start at the hit point itself and rely on the shapes'
- * fixed {@code t > T_MIN} (see {@link Textbook}) to skip the surface they leave. With the
- * project's shapes and their {@code t > 0} it shows raw self-intersection; with the textbook
- * shapes it shows what a fixed epsilon does. Single-threaded; not thread-safe.
+ * fixed {@code t > T_MIN} (see {@link Textbook}) to skip the surface they leave; with
+ * {@code T_MIN = 0} it shows raw self-intersection. Single-threaded; not thread-safe.
  */
 final class TextbookTracer {
 
