@@ -185,19 +185,21 @@ class SphereRootsTest {
     @Test
     void neverNaN() {
         SplittableRandom rnd = new SplittableRandom(5);
-        double[] scales = {0, 1e-300, 1e-150, 1e-20, 1, 1e20, 1e150, 1e300};
+        // Spheres within the geometry's range (1e100); ray origins anywhere.
+        double[] scales = {0, 1e-300, 1e-150, 1e-20, 1, 1e20, 1e50, 1e100};
+        double[] origins = {0, 1e-300, 1e-150, 1e-20, 1, 1e20, 1e100, 1e150, 1e300};
         double[] signedZeros = {0.0, -0.0};
         for (int i = 0; i < 20000; i++) {
             double sc = scales[rnd.nextInt(scales.length)], sr = scales[1 + rnd.nextInt(scales.length - 1)];
             Vec3 c = unit(rnd).times(sc);
-            Vec3 o = unit(rnd).times(scales[rnd.nextInt(scales.length)]);
+            Vec3 o = unit(rnd).times(origins[rnd.nextInt(origins.length)]);
             Vec3 d = unit(rnd);
             if (rnd.nextInt(4) == 0) { // axis-aligned, with zeros of either sign
                 int k = rnd.nextInt(3);
                 double z1 = signedZeros[rnd.nextInt(2)], z2 = signedZeros[rnd.nextInt(2)], one = rnd.nextBoolean() ? 1 : -1;
                 d = k == 0 ? new Vec3(one, z1, z2) : k == 1 ? new Vec3(z1, one, z2) : new Vec3(z1, z2, one);
             }
-            double t = new Sphere(c, sr * rnd.nextDouble(0.5, 2)).intersect(new Ray(o, d), Double.POSITIVE_INFINITY, 0);
+            double t = new Sphere(c, sr * rnd.nextDouble(0.5, 1)).intersect(new Ray(o, d), Double.POSITIVE_INFINITY, 0);
             assertTrue(t > 0, "t = " + t);
         }
     }
