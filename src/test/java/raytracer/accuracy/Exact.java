@@ -82,7 +82,13 @@ final class Exact {
      * digits.
      */
     static BigDecimal triangleDistance(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
-        BigDecimal[] e1 = sub(b, a), e2 = sub(c, a), s = sub(p, a);
+        return triangleDistance(new BigDecimal[] {bd(p.x()), bd(p.y()), bd(p.z())}, a, b, c);
+    }
+
+    /** The same for a point given exactly. */
+    static BigDecimal triangleDistance(BigDecimal[] p, Vec3 a, Vec3 b, Vec3 c) {
+        BigDecimal[] e1 = sub(b, a), e2 = sub(c, a);
+        BigDecimal[] s = {p[0].subtract(bd(a.x())), p[1].subtract(bd(a.y())), p[2].subtract(bd(a.z()))};
         BigDecimal nx = e1[1].multiply(e2[2]).subtract(e1[2].multiply(e2[1]));
         BigDecimal ny = e1[2].multiply(e2[0]).subtract(e1[0].multiply(e2[2]));
         BigDecimal nz = e1[0].multiply(e2[1]).subtract(e1[1].multiply(e2[0]));
