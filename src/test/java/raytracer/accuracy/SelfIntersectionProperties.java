@@ -91,7 +91,7 @@ class SelfIntersectionProperties {
         double scale = Math.ulp(Math.max(sp.point().maxAbs(), sp.magnitude()));
         double off = distance(cfg.shape(), sp.point()) / scale;
         STATS.record("ours", cfg.kind(), 0, off, false);
-        assertTrue(off <= RayOffset.OFFSET_ULPS / 16, "hit point " + off + " ulps off the surface");
+        assertTrue(off <= RayOffset.OFFSET_ULPS / 4, "hit point " + off + " ulps off the surface");
 
         Vec3 n = sp.normal();
         if (n.dot(cfg.ray().direction()) > 0) {

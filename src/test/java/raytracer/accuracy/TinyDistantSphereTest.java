@@ -3,7 +3,10 @@ package raytracer.accuracy;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
 import java.util.List;
+import org.junit.jupiter.api.Test;
+import raytracer.lang.SceneParser;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import raytracer.geometry.Sphere;
@@ -43,11 +46,19 @@ class TinyDistantSphereTest {
     }
 
     static Disc measure(Image img, double radius, double distance) {
-        // The silhouette is the cone of half-angle asin(r/D); on the screen at distance D it is a
-        // circle of radius D tan(asin(r/D)) = r D / sqrt(D^2 - r^2).
-        double fov = Math.toRadians(Math.toDegrees(2 * Math.atan(radius / distance * 4 / 3)));
-        double l = 2 * distance * Math.tan(fov / 2);
-        double rho = radius * distance / Math.sqrt((distance - radius) * (distance + radius)) / (l / SIZE);
+        return measure(img, scene(radius, distance));
+    }
+
+    /** Measures the disc of the scene's one sphere, at the centre of the camera's view. */
+    static Disc measure(Image img, Scene scene) {
+        Sphere sphere = (Sphere) scene.objects().get(0).shape();
+        Camera camera = scene.camera();
+        double radius = sphere.radius(), distance = sphere.center().minus(camera.position()).length();
+        // The silhouette is the cone of half-angle asin(r/D); on the screen, at the camera's
+        // distance d from the eye, it is a circle of radius d tan(asin(r/D)) = d r / sqrt(D^2 - r^2).
+        double d = camera.distance();
+        double pixel = camera.screenWidth() / SIZE;
+        double rho = d * radius / Math.sqrt((distance - radius) * (distance + radius)) / pixel;
         int exact = 0, hit = 0, holes = 0, speckles = 0;
         for (int j = 0; j < SIZE; j++) {
             for (int i = 0; i < SIZE; i++) {
@@ -69,6 +80,14 @@ class TinyDistantSphereTest {
             }
         }
         return new Disc(exact, hit, holes, speckles);
+    }
+
+    @Test
+    void theSceneFileAsPosed() throws Exception {
+        Scene scene = SceneParser.parse(Path.of("scenes/hard/tiny-distant-sphere.scene"));
+        Disc ours = measure(Renders.project(scene), scene);
+        assertTrue(ours.complete(), ours.toString());
+        assertFalse(measure(Renders.textbookShapes(scene), scene).complete());
     }
 
     /**
