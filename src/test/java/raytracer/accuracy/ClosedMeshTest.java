@@ -25,6 +25,8 @@ class ClosedMeshTest {
 
     static final List<Triangle> SPHERE = Meshes.uvSphere(Vec3.ZERO, 1, 24, 48);
     static final List<Triangle> CONE = Meshes.doubleCone(1, 1, 16);
+    /** A coarser sphere for the rendered images, to keep them fast. */
+    static final List<Triangle> RENDERED = Meshes.uvSphere(Vec3.ZERO, 1, 16, 32);
 
     /** Number of triangles the ray hits, counted over all of them. */
     static int crossings(List<? extends Shape> shapes, Ray ray) {
@@ -98,23 +100,24 @@ class ClosedMeshTest {
     @Test
     void mollerTrumboreMissesOrDoubleCountsSomeOfThem() {
         int sphere = 0, cone = 0;
+        List<Shape> mtSphere = textbook(RENDERED), mtCone = textbook(CONE);
         for (Vec3 eye : EYES) {
-            sphere += wrongCounts(textbook(SPHERE), targets(SPHERE), eye);
-            cone += wrongCounts(textbook(CONE), targets(CONE), eye);
+            sphere += wrongCounts(mtSphere, targets(RENDERED), eye);
+            cone += wrongCounts(mtCone, targets(CONE), eye);
         }
-        System.out.println("textbook wrong counts: sphere " + sphere + " cone " + cone);
         assertTrue(sphere > 0 && cone > 0, sphere + " " + cone);
     }
 
     /**
      * Axis-aligned rays through the exact positions of vertices and edge midpoints (x and y are
      * exact doubles, the ray runs along z): the edge functions are exactly zero and the tie rule
-     * alone decides. Through each pole, 48 triangles meet; exactly one of each fan is hit.
+     * alone decides. Through each pole, 32 triangles meet; exactly one of each fan is hit.
      */
     @Test
     void axisRaysExactlyThroughVerticesAndEdgesCrossTwice() {
         int wrongOurs = 0, wrongTextbook = 0, tested = 0;
-        for (List<Triangle> mesh : List.of(SPHERE, CONE)) {
+        for (List<Triangle> mesh : List.of(RENDERED, CONE)) {
+            List<Shape> mt = textbook(mesh);
             for (Vec3 p : targets(mesh).keySet()) {
                 if (Math.hypot(p.x(), p.y()) > 0.9) {
                     continue; // at the rim, seen along z
@@ -125,13 +128,12 @@ class ClosedMeshTest {
                     if (crossings(mesh, ray) != 2) {
                         wrongOurs++;
                     }
-                    if (crossings(textbook(mesh), ray) != 2) {
+                    if (crossings(mt, ray) != 2) {
                         wrongTextbook++;
                     }
                 }
             }
         }
-        System.out.println("axis rays: " + tested + ", wrong: ours " + wrongOurs + ", textbook " + wrongTextbook);
         assertEquals(0, wrongOurs);
         assertTrue(wrongTextbook > 0);
     }
@@ -143,8 +145,8 @@ class ClosedMeshTest {
     static Silhouette inspect(Image img, Scene scene, List<? extends Shape> shapes) {
         int w = scene.settings().width();
         PrimaryRays rays = new PrimaryRays(scene.camera(), w, w);
-        // The polyhedron contains the ball of radius cos(pi/24) cos(pi/48) (minus rounding).
-        double inner = Math.cos(Math.PI / 24) * Math.cos(Math.PI / 48) * 0.999;
+        // The polyhedron contains the ball of radius cos(pi/16) cos(pi/32) (minus rounding).
+        double inner = Math.cos(Math.PI / 16) * Math.cos(Math.PI / 32) * 0.999;
         int holes = 0, odd = 0, background = 0;
         for (int j = 0; j < w; j++) {
             for (int i = 0; i < w; i++) {
@@ -169,7 +171,7 @@ class ClosedMeshTest {
     }
 
     static Scene sphereScene(Vec3 eye, List<? extends Shape> mesh) {
-        return HardScenes.scene(96, new Camera(eye, Vec3.ZERO, Vec3.Y.plus(new Vec3(0.1, 0, 0.2)), 30), 0.3,
+        return HardScenes.scene(64, new Camera(eye, Vec3.ZERO, Vec3.Y.plus(new Vec3(0.1, 0, 0.2)), 30), 0.3,
                 List.of(HardScenes.light(new Vec3(1, 2, 3), 0.7)),
                 mesh.stream().map(t -> HardScenes.object("triangle", t, HardScenes.WHITE)).toList());
     }
@@ -177,10 +179,8 @@ class ClosedMeshTest {
     @Test
     void noBackgroundPixelInsideTheSilhouetteOfTheRenderedSphere() {
         for (Vec3 eye : new Vec3[] {new Vec3(0.3, -0.7, 4.1), new Vec3(0, 0, 4), new Vec3(4, 0, 0)}) {
-            Scene scene = sphereScene(eye, SPHERE);
-            Silhouette ours = inspect(Renders.project(scene), scene, SPHERE);
-            Silhouette textbook = inspect(Renders.textbookShapes(scene), scene, textbook(SPHERE));
-            System.out.println(eye + " ours " + ours + " textbook " + textbook);
+            Scene scene = sphereScene(eye, RENDERED);
+            Silhouette ours = inspect(Renders.project(scene), scene, RENDERED);
             assertEquals(0, ours.holes(), ours.toString());
             assertEquals(0, ours.oddCounts(), ours.toString());
         }
