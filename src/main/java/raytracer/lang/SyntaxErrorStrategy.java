@@ -2,6 +2,8 @@ package raytracer.lang;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
+import java.util.Set;
 import org.antlr.v4.runtime.DefaultErrorStrategy;
 import org.antlr.v4.runtime.InputMismatchException;
 import org.antlr.v4.runtime.NoViableAltException;
@@ -24,8 +26,12 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
         SceneLanguageLexer.HEX_COLOR, SceneLanguageLexer.STRING, SceneLanguageLexer.LBRACE,
     };
 
+    /** Words that people write for numbers the language does not have. */
+    private static final Set<String> NON_NUMBERS = Set.of("nan", "inf", "infinity");
+
     private boolean ignoreEndOfFile;
     private RuleContext lastErrorContext;
+    private Token lastNonNumber;
 
     /**
      * Drop errors found at the end of the file: set after an unterminated comment or string,
@@ -72,6 +78,17 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
             return; // one error per vector or rgb(): "<0 0 0>" misses two commas but is one mistake
         }
         lastErrorContext = context;
+        Token previous = parser.getInputStream().LT(-1);
+        if (previous != null && previous == lastNonNumber) {
+            return; // recovery took the word for a field name missing its value: already reported
+        }
+        if (found.getType() == SceneLanguageLexer.IDENT && expected.contains(SceneLanguageLexer.NUMBER)
+                && NON_NUMBERS.contains(found.getText().toLowerCase(Locale.ROOT))) {
+            lastNonNumber = found;
+            parser.notifyErrorListeners(found, "'" + found.getText() + "' is not a number: the language has no NaN "
+                    + "or infinity, write a finite number", e);
+            return;
+        }
         boolean closing = expected.contains(SceneLanguageLexer.RBRACE);
         if (found.getType() == Token.EOF && closing) {
             Token brace = openBrace(context);
