@@ -3,6 +3,7 @@ package raytracer.accuracy;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -11,7 +12,9 @@ import org.junit.jupiter.api.Test;
 import raytracer.geometry.Ray;
 import raytracer.geometry.Shape;
 import raytracer.geometry.Triangle;
+import raytracer.lang.SceneParser;
 import raytracer.math.Vec3;
+import raytracer.scene.SceneObject;
 import raytracer.render.PrimaryRays;
 import raytracer.scene.Camera;
 import raytracer.scene.Scene;
@@ -143,10 +146,14 @@ class ClosedMeshTest {
     }
 
     static Silhouette inspect(Image img, Scene scene, List<? extends Shape> shapes) {
+        return inspect(img, scene, shapes, 16, 32);
+    }
+
+    static Silhouette inspect(Image img, Scene scene, List<? extends Shape> shapes, int rings, int segments) {
         int w = scene.settings().width();
         PrimaryRays rays = new PrimaryRays(scene.camera(), w, w);
-        // The polyhedron contains the ball of radius cos(pi/16) cos(pi/32) (minus rounding).
-        double inner = Math.cos(Math.PI / 16) * Math.cos(Math.PI / 32) * 0.999;
+        // The polyhedron contains the ball of radius cos(pi/rings) cos(pi/segments) (minus rounding).
+        double inner = Math.cos(Math.PI / rings) * Math.cos(Math.PI / segments) * 0.999;
         int holes = 0, odd = 0, background = 0;
         for (int j = 0; j < w; j++) {
             for (int i = 0; i < w; i++) {
@@ -183,6 +190,38 @@ class ClosedMeshTest {
             Silhouette ours = inspect(Renders.project(scene), scene, RENDERED);
             assertEquals(0, ours.holes(), ours.toString());
             assertEquals(0, ours.oddCounts(), ours.toString());
+        }
+    }
+
+    @Test
+    void theSceneFileHasNoHole() throws Exception {
+        Scene scene = SceneParser.parse(Path.of("scenes/hard/closed-mesh.scene"));
+        List<Shape> shapes = scene.objects().stream().map(SceneObject::shape).toList();
+        Silhouette ours = inspect(Renders.project(scene), scene, shapes, 12, 24);
+        assertEquals(0, ours.holes(), ours.toString());
+        assertEquals(0, ours.oddCounts(), ours.toString());
+    }
+
+    /** Two triangles sharing an edge, in every order and winding: a ray exactly on the edge hits one. */
+    @Test
+    void aRayExactlyOnASharedEdgeHitsExactlyOneOfItsTriangles() {
+        Vec3 a = new Vec3(0, -1, 0), b = new Vec3(0, 1, 0), l = new Vec3(-1, 0.25, 0), r = new Vec3(1, -0.5, 0);
+        Vec3[][] lefts = {{a, b, l}, {b, a, l}, {l, a, b}, {b, l, a}}, rights = {{a, b, r}, {b, a, r}, {r, b, a}};
+        for (Vec3[] p : lefts) {
+            for (Vec3[] q : rights) {
+                List<Triangle> pair = List.of(new Triangle(p[0], p[1], p[2]), new Triangle(q[0], q[1], q[2]));
+                for (double y : new double[] {-0.5, 0, 0.25, 0.75}) {
+                    for (double dz : new double[] {-1, 1}) {
+                        for (double dx : new double[] {0.0, -0.0}) {
+                            Ray ray = new Ray(0, y, -4 * dz, dx, 0, dz);
+                            assertEquals(1, crossings(pair, ray), "y " + y + " dz " + dz);
+                        }
+                    }
+                    // And slanted rays through the same points of the edge.
+                    Ray slant = new Ray(new Vec3(0.3, y + 0.2, 2), new Vec3(-0.3, -0.2, -2).normalized());
+                    assertEquals(1, crossings(pair, slant), "slanted, y " + y);
+                }
+            }
         }
     }
 }

@@ -3,11 +3,13 @@ package raytracer.accuracy;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import raytracer.geometry.Plane;
 import raytracer.geometry.Sphere;
+import raytracer.lang.SceneParser;
 import raytracer.math.Rgb;
 import raytracer.math.Vec3;
 import raytracer.scene.Camera;
@@ -76,7 +78,6 @@ class GrazingLightTest {
         ModelOracle.Comparison ours = ModelOracle.compare(scene, Renders.project(scene), TOLERANCE, COS_85);
         assertEquals(0, ours.wrong(), ours.toString());
         assertTrue(ours.grazingPixels() > (kind.equals("plane") ? SIZE * SIZE / 3 : 50), ours.toString());
-        System.out.println(kind + " " + scale + " " + ours);
     }
 
     /** The textbook methods with secondary rays from the hit point and t > 0: surfaces shadow themselves. */
@@ -101,7 +102,15 @@ class GrazingLightTest {
         assertEquals(0, ModelOracle.compare(unit, Renders.textbook(unit), TOLERANCE, COS_85).wrong());
         Scene scaled = scene(kind, angle, scale);
         ModelOracle.Comparison textbook = ModelOracle.compare(scaled, Renders.textbook(scaled), TOLERANCE, COS_85);
-        System.out.println("textbook " + kind + " " + scale + " " + textbook);
         assertTrue(textbook.wrong() > 20, textbook.toString());
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({"grazing-plane, 2000", "grazing-sphere, 50", "grazing-mesh, 50"})
+    void theSceneFiles(String name, int grazing) throws Exception {
+        Scene scene = SceneParser.parse(Path.of("scenes/hard/" + name + ".scene"));
+        ModelOracle.Comparison ours = ModelOracle.compare(scene, Renders.project(scene), TOLERANCE, COS_85);
+        assertEquals(0, ours.wrong(), ours.toString());
+        assertTrue(ours.grazingPixels() >= grazing, ours.toString());
     }
 }

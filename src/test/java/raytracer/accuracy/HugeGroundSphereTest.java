@@ -3,7 +3,10 @@ package raytracer.accuracy;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
 import java.util.List;
+import org.junit.jupiter.api.Test;
+import raytracer.lang.SceneParser;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import raytracer.geometry.Plane;
@@ -107,5 +110,13 @@ class HugeGroundSphereTest {
         Agreement textbook = compare(plane, Renders.textbook(scene(ground(radius), fov)), scene(ground(radius), fov),
                 radius);
         assertEquals(different, textbook.different(), textbook.toString());
+    }
+
+    @Test
+    void theSceneFilesAgree() throws Exception {
+        Scene sphere = SceneParser.parse(Path.of("scenes/hard/huge-ground-sphere.scene"));
+        Scene plane = SceneParser.parse(Path.of("scenes/hard/huge-ground-plane.scene"));
+        Agreement a = compare(Renders.project(plane), Renders.project(sphere), sphere, 1e6);
+        assertEquals(0, a.different(), a.toString());
     }
 }

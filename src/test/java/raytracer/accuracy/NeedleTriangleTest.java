@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.math.BigDecimal;
+import java.nio.file.Path;
 import java.util.SplittableRandom;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -13,7 +14,10 @@ import org.junit.jupiter.api.Test;
 import raytracer.geometry.Ray;
 import raytracer.geometry.SurfacePoint;
 import raytracer.geometry.Triangle;
+import raytracer.lang.SceneParser;
 import raytracer.math.Vec3;
+import raytracer.render.PrimaryRays;
+import raytracer.scene.Scene;
 
 /**
  * Hard case 6: needle triangles (aspect ratio 1e6) and very small triangles are hit where they
@@ -140,5 +144,47 @@ class NeedleTriangleTest {
         // Tiny and huge triangles have exact normals too.
         assertEquals(1.0, Triangle.checkedNormal(p, new Vec3(1e-300, 0, 0), new Vec3(0, 1e-300, 0)).z());
         assertEquals(1.0, Triangle.checkedNormal(p, new Vec3(1e300, 0, 0), new Vec3(0, 1e300, 0)).z());
+    }
+
+    /** Pixels whose ray the exact arithmetic puts inside the scene's one triangle, and the render's hits. */
+    record Coverage(int exact, int wrong, int nearEdge) {
+    }
+
+    static Coverage coverage(Scene scene, Image img) {
+        Triangle tri = (Triangle) scene.objects().get(0).shape();
+        int w = scene.settings().width();
+        PrimaryRays rays = new PrimaryRays(scene.camera(), w, w);
+        int exact = 0, wrong = 0, near = 0;
+        for (int j = 0; j < w; j++) {
+            for (int i = 0; i < w; i++) {
+                BigDecimal[] e = Exact.triangle(rays.through(i + 0.5, j + 0.5), tri.v0(), tri.v1(), tri.v2());
+                double min = Math.min(e[1].doubleValue(), Math.min(e[2].doubleValue(), e[3].doubleValue()));
+                boolean inside = min > 0, hit = img.value(j * w + i, 0) > 0;
+                if (inside) {
+                    exact++;
+                }
+                if (Math.abs(min) < 1e-9) {
+                    near++; // within 1e-9 of the triangle's size from an edge: either is right
+                } else if (inside != hit) {
+                    wrong++;
+                }
+            }
+        }
+        return new Coverage(exact, wrong, near);
+    }
+
+    @Test
+    void theSceneFilesShowTheNeedleAndTheTinyTriangleWhereTheyAre() throws Exception {
+        Scene needle = SceneParser.parse(Path.of("scenes/hard/needles.scene"));
+        Coverage n = coverage(needle, Renders.project(needle));
+        assertTrue(n.exact() > 64 * 10, n.toString()); // a band some 13 pixels wide
+        assertEquals(0, n.wrong(), n.toString());
+        Scene tiny = SceneParser.parse(Path.of("scenes/hard/tiny-triangle.scene"));
+        Coverage t = coverage(tiny, Renders.project(tiny));
+        assertTrue(t.exact() > 100, t.toString());
+        assertEquals(0, t.wrong(), t.toString());
+        // Moller-Trumbore sees the needle, whose det is 1e-6, but not the tiny triangle (det 1e-18).
+        assertEquals(0, coverage(needle, Renders.textbookShapes(needle)).wrong());
+        assertEquals(t.exact(), coverage(tiny, Renders.textbookShapes(tiny)).wrong());
     }
 }

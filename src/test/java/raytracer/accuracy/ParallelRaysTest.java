@@ -3,6 +3,7 @@ package raytracer.accuracy;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
 import java.util.List;
 import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
@@ -10,7 +11,9 @@ import raytracer.geometry.Plane;
 import raytracer.geometry.Ray;
 import raytracer.geometry.Shape;
 import raytracer.geometry.Triangle;
+import raytracer.lang.SceneParser;
 import raytracer.math.Vec3;
+import raytracer.render.PrimaryRays;
 import raytracer.scene.Camera;
 import raytracer.scene.Scene;
 
@@ -169,6 +172,38 @@ class ParallelRaysTest {
             // The middle row looks along the plane: its rays are parallel to it and see nothing.
             int row = 16 * 33;
             assertEquals(0, img.value(row, 0), "the horizon row does not hit the plane");
+        }
+    }
+
+    /**
+     * The camera in the floor: the floor and the triangle lying in it are never hit (every ray
+     * starts on them, and those of the middle row lie in them), nor is the triangle in the plane
+     * x = 0 by the rays of the middle column, which lie in it. So those pixels are what the scene
+     * without those three surfaces shows there.
+     */
+    @Test
+    void theSceneFileSeesNothingOfThePlanesItsRaysLieIn() throws Exception {
+        Scene scene = SceneParser.parse(Path.of("scenes/hard/parallel-rays.scene"));
+        Image img = Renders.project(scene);
+        Scene without = new Scene(scene.settings(), scene.camera(), scene.ambient(), scene.background(),
+                scene.lights(), List.of(scene.objects().get(3)));
+        Image sphereOnly = Renders.project(without);
+        int w = scene.settings().width(), mid = w / 2;
+        for (int k = 0; k < w; k++) {
+            for (int i : new int[] {mid * w + k, k * w + mid}) {
+                for (int c = 0; c < 3; c++) {
+                    assertEquals(sphereOnly.value(i, c), img.value(i, c), "pixel " + i);
+                }
+            }
+        }
+        // Everywhere, the floor is never seen: the eye stands on it.
+        PrimaryRays rays = new PrimaryRays(scene.camera(), w, w);
+        for (int j = 0; j < w; j++) {
+            for (int i = 0; i < w; i++) {
+                Ray ray = rays.through(i + 0.5, j + 0.5);
+                assertEquals(INF, scene.objects().get(0).shape().intersect(ray, INF, 0));
+                assertEquals(INF, scene.objects().get(1).shape().intersect(ray, INF, 0));
+            }
         }
     }
 }

@@ -5,13 +5,16 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.math.BigDecimal;
+import java.nio.file.Path;
 import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import raytracer.geometry.Ray;
 import raytracer.geometry.Sphere;
+import raytracer.lang.SceneParser;
 import raytracer.math.Vec3;
+import raytracer.scene.Scene;
 
 /**
  * Hard case 3: rays tangent to a sphere, rays starting inside it, and rays starting exactly on
@@ -201,6 +204,29 @@ class SphereRootsTest {
             }
             double t = new Sphere(c, sr * rnd.nextDouble(0.5, 1)).intersect(new Ray(o, d), Double.POSITIVE_INFINITY, 0);
             assertTrue(t > 0, "t = " + t);
+        }
+    }
+
+    /**
+     * The camera on the surface of a mirror sphere of radius 1e-5, looking in: every pixel is
+     * {@code kd Ia C sum_(i=0..5) (ks C)^i}, the ray having met the far side at each of the 6
+     * surfaces it reaches. The textbook's t > 1e-4 sees nothing at all: every chord is shorter.
+     */
+    @Test
+    void aCameraOnTheSurfaceOfATinyMirrorSphere() throws Exception {
+        Scene scene = SceneParser.parse(Path.of("scenes/hard/sphere-surface-camera.scene"));
+        Image ours = Renders.project(scene), textbook = Renders.textbookShapes(scene);
+        double[] colour = {1, 0.8, 0.6};
+        for (int i = 0; i < ours.width * ours.height; i++) {
+            for (int c = 0; c < 3; c++) {
+                double expected = 0, w = 1;
+                for (int bounce = 0; bounce <= 5; bounce++) {
+                    expected += w * 0.2 * colour[c];
+                    w *= 0.7 * colour[c];
+                }
+                assertEquals(expected, ours.value(i, c), 1e-14, "pixel " + i);
+                assertEquals(0, textbook.value(i, c));
+            }
         }
     }
 }
