@@ -10,6 +10,7 @@ import java.util.function.DoublePredicate;
 import java.util.stream.Collectors;
 import org.antlr.v4.runtime.Token;
 import raytracer.math.Rgb;
+import raytracer.scene.Cutoff;
 import raytracer.math.Vec3;
 import raytracer.shading.Material;
 
@@ -154,6 +155,31 @@ final class Fields {
             return invalid(v, name + " " + rule + ", found " + n.token().getText());
         }
         return n.value();
+    }
+
+    /**
+     * The contribution cutoff: a weight in [0, 1] (0 turns it off), or the string {@code "auto"} or
+     * {@code "off"}.
+     */
+    Cutoff cutoff(String name, Cutoff orElse) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return orElse;
+        }
+        Value v = single(f);
+        if (v == null) {
+            return null;
+        }
+        if (v instanceof Value.NumberValue n) {
+            if (!(n.value() >= 0 && n.value() <= 1)) {
+                return invalid(v, name + " must lie in [0, 1] (0: off), found " + n.token().getText());
+            }
+            return Cutoff.weight(n.value());
+        }
+        if (v instanceof Value.StringValue str && (str.value().equals("auto") || str.value().equals("off"))) {
+            return Cutoff.parse(str.value());
+        }
+        return mismatch(name, v, "a weight in [0, 1], \"auto\" or \"off\"");
     }
 
     /** A whole-number field in {@code [min, max]}; {@code 640}, {@code 640.} and {@code 6.4e2} are all 640. */
