@@ -50,13 +50,13 @@ class BadNumbersTest {
                 "15:12+8 degenerate triangle: its vertices are collinear or coincide",
                 "16:12+8 vertices" + RANGE,
                 "17:29+5 number out of range: 1e400",
-                "17:42+1 n must be positive, found 0"), errors("scenes/hard/bad-numbers.scene"));
+                "17:42+1 n must be positive, found 0"), errors("scenes/hard/invalid/bad-numbers.scene"));
     }
 
     @Test
     void aCameraLookingAlongItsUpIsSingular() {
         assertEquals(List.of("2:19+9 the view direction is parallel to the default up <0, 1, 0>: give an up field"),
-                errors("scenes/hard/singular-camera.scene"));
+                errors("scenes/hard/invalid/singular-camera.scene"));
     }
 
     @Test

@@ -3,6 +3,7 @@ package raytracer.accuracy;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Path;
 import java.util.concurrent.atomic.AtomicReference;
@@ -11,11 +12,13 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import raytracer.geometry.Ray;
 import raytracer.lang.SceneParser;
+import raytracer.render.Framebuffer;
 import raytracer.render.PreparedScene;
 import raytracer.render.PrimaryRays;
 import raytracer.render.RenderJob;
 import raytracer.render.Renderer;
 import raytracer.render.Tracer;
+import raytracer.scene.Cutoff;
 import raytracer.scene.Scene;
 
 /**
@@ -54,6 +57,26 @@ class FacingMirrorsTest {
         for (int i = 0; i < pixels; i++) {
             for (int c = 0; c < 3; c++) {
                 assertEquals(series(colour[c], depth), img.value(i, c), 1e-13, "pixel " + i);
+            }
+        }
+    }
+
+    /**
+     * With the default automatic contribution cutoff, paths stop once what they could still add
+     * is below half an 8-bit step: fewer rays, and every 8-bit value within one step of the series.
+     */
+    @Test
+    void theAutomaticCutoffStopsEarlierWithinAStep() throws Exception {
+        Scene scene = scene(1000).withSettings(scene(1000).settings().withCutoff(Cutoff.AUTO));
+        RenderJob.Result result = Renderer.render(scene, 2);
+        int pixels = scene.settings().width() * scene.settings().height();
+        assertTrue(result.stats().rays() < (long) pixels * 1001, "rays " + result.stats().rays());
+        Image img = Image.of(result.framebuffer());
+        double[] colour = {1, 0.9, 0.8};
+        for (int i = 0; i < pixels; i++) {
+            for (int c = 0; c < 3; c++) {
+                int expected = Framebuffer.toByte(series(colour[c], 1000));
+                assertTrue(Math.abs(img.byteOf(i, c) - expected) <= 1, "pixel " + i);
             }
         }
     }
