@@ -14,14 +14,21 @@ import java.util.TreeMap;
 final class ErrorStats {
 
     private final String name;
-    private final Map<String, double[]> rows = new TreeMap<>(); // max forward, max backward, tries, misses
+    // max forward (ulps), max backward (ulps), tries, misses, max forward over kappa
+    private final Map<String, double[]> rows = new TreeMap<>();
 
     ErrorStats(String name) {
         this.name = name;
     }
 
-    synchronized void record(String method, String config, double forwardUlps, double backwardUlps, boolean missed) {
-        double[] r = rows.computeIfAbsent(config + " | " + method, k -> new double[4]);
+    /**
+     * @param kappa the condition number of the exact t for this configuration (1 if unknown): the
+     *              forward error divided by it says how close the method comes to the accuracy
+     *              the problem allows
+     */
+    synchronized void record(String method, String config, double forwardUlps, double backwardUlps, double kappa,
+                             boolean missed) {
+        double[] r = rows.computeIfAbsent(config + " | " + method, k -> new double[5]);
         r[2]++;
         if (missed) {
             r[3]++;
@@ -29,6 +36,7 @@ final class ErrorStats {
         }
         r[0] = Math.max(r[0], forwardUlps);
         r[1] = Math.max(r[1], backwardUlps);
+        r[4] = Math.max(r[4], forwardUlps / kappa);
     }
 
     synchronized double maxForward(String method, String config) {
@@ -38,13 +46,13 @@ final class ErrorStats {
 
     synchronized String table() {
         StringBuilder sb = new StringBuilder();
-        sb.append(String.format("%-34s %-9s %16s %16s %7s %7s%n", "configuration", "method", "max err t (ulp)",
-                "max off surface", "tries", "missed"));
+        sb.append(String.format("%-30s %-9s %14s %14s %14s %6s %6s%n", "configuration", "method", "err t (ulp)",
+                "err t / kappa", "off (ulp)", "tries", "missed"));
         for (Map.Entry<String, double[]> e : rows.entrySet()) {
             String[] k = e.getKey().split(" \\| ");
             double[] r = e.getValue();
-            sb.append(String.format("%-34s %-9s %16.4g %16.4g %7d %7d%n", k[0], k[1], r[0], r[1], (long) r[2],
-                    (long) r[3]));
+            sb.append(String.format("%-30s %-9s %14.4g %14.4g %14.4g %6d %6d%n", k[0], k[1], r[0], r[4], r[1],
+                    (long) r[2], (long) r[3]));
         }
         return sb.toString();
     }

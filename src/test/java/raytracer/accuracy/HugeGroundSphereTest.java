@@ -64,12 +64,18 @@ class HugeGroundSphereTest {
     }
 
     static Agreement compare(Image plane, Image sphere, Scene scene, double radius) {
-        PrimaryRays rays = new PrimaryRays(scene.camera(), SIZE, SIZE);
+        return compare(plane, sphere, scene, radius, null);
+    }
+
+    /** The same, marking in {@code marked} (if not null) the pixels that should agree but do not. */
+    static Agreement compare(Image plane, Image sphere, Scene scene, double radius, boolean[] marked) {
+        int size = scene.settings().width();
+        PrimaryRays rays = new PrimaryRays(scene.camera(), size, size);
         Plane p = new Plane(Vec3.ZERO, Vec3.Y);
         double horizon = Math.sqrt(2 * radius * EYE_HEIGHT);
         int compared = 0, different = 0;
-        for (int j = 0; j < SIZE; j++) {
-            for (int i = 0; i < SIZE; i++) {
+        for (int j = 0; j < size; j++) {
+            for (int i = 0; i < size; i++) {
                 Ray ray = rays.through(i + 0.5, j + 0.5);
                 double t = p.intersect(ray, Double.POSITIVE_INFINITY, 0);
                 double distance = t < Double.POSITIVE_INFINITY ? Math.hypot(ray.at(t).x(), ray.at(t).z()) : 0;
@@ -77,10 +83,13 @@ class HugeGroundSphereTest {
                     continue; // the sphere curves away from the plane there
                 }
                 compared++;
-                int k = j * SIZE + i;
+                int k = j * size + i;
                 for (int c = 0; c < 3; c++) {
                     if (Math.abs(plane.byteOf(k, c) - sphere.byteOf(k, c)) > 1) {
                         different++;
+                        if (marked != null) {
+                            marked[k] = true;
+                        }
                         break;
                     }
                 }

@@ -104,8 +104,24 @@ final class Image {
         return true;
     }
 
+    /** Pixels whose 8-bit channels differ from {@code o}'s by more than {@code tolerance}. */
+    boolean[] differences(Image o, int tolerance) {
+        boolean[] d = new boolean[width * height];
+        for (int i = 0; i < d.length; i++) {
+            for (int c = 0; c < 3; c++) {
+                d[i] |= Math.abs(byteOf(i, c) - o.byteOf(i, c)) > tolerance;
+            }
+        }
+        return d;
+    }
+
     /** Writes the image as PNG with every value multiplied by {@code gain} before quantisation. */
     void writePng(Path file, double gain) throws IOException {
+        writePng(file, gain, null);
+    }
+
+    /** The same, with the marked pixels painted red. */
+    void writePng(Path file, double gain, boolean[] marked) throws IOException {
         BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
         for (int y = 0; y < height; y++) {
             for (int x = 0; x < width; x++) {
@@ -114,6 +130,9 @@ final class Image {
                         b = Framebuffer.toByte(gain * rgb[3 * i + 2]);
                 if (!Double.isFinite(rgb[3 * i]) || !Double.isFinite(rgb[3 * i + 1]) || !Double.isFinite(rgb[3 * i + 2])) {
                     r = 255; g = 0; b = 255; // non-finite pixels shown in magenta
+                }
+                if (marked != null && marked[i]) {
+                    r = 255; g = 0; b = 0;
                 }
                 img.setRGB(x, y, r << 16 | g << 8 | b);
             }

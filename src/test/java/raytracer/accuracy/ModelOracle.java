@@ -31,6 +31,11 @@ final class ModelOracle {
      *                   counted as grazing
      */
     static Comparison compare(Scene scene, Image img, double tolerance, double grazingCos) {
+        return compare(scene, img, tolerance, grazingCos, null);
+    }
+
+    /** The same, marking in {@code wrongPixels} (if not null) the pixels that differ. */
+    static Comparison compare(Scene scene, Image img, double tolerance, double grazingCos, boolean[] wrongPixels) {
         int w = scene.settings().width(), h = scene.settings().height();
         PrimaryRays camera = new PrimaryRays(scene.camera(), w, h);
         Shape[] shapes = scene.objects().stream().map(o -> o.shape()).toArray(Shape[]::new);
@@ -76,6 +81,9 @@ final class ModelOracle {
                 worst = Math.max(worst, err);
                 if (!(err <= tolerance)) {
                     wrong++;
+                    if (wrongPixels != null) {
+                        wrongPixels[j * w + i] = true;
+                    }
                 }
             }
         }

@@ -178,15 +178,16 @@ class ParallelRaysTest {
     /**
      * The camera in the floor: the floor and the triangle lying in it are never hit (every ray
      * starts on them, and those of the middle row lie in them), nor is the triangle in the plane
-     * x = 0 by the rays of the middle column, which lie in it. So those pixels are what the scene
-     * without those three surfaces shows there.
+     * x = 0 (every ray starts on that plane too, and those of the middle column lie in it). So the
+     * middle row and column are what the scene without the two triangles shows there (elsewhere
+     * the triangles may still cast shadows).
      */
     @Test
     void theSceneFileSeesNothingOfThePlanesItsRaysLieIn() throws Exception {
         Scene scene = SceneParser.parse(Path.of("scenes/hard/parallel-rays.scene"));
         Image img = Renders.project(scene);
         Scene without = new Scene(scene.settings(), scene.camera(), scene.ambient(), scene.background(),
-                scene.lights(), List.of(scene.objects().get(3)));
+                scene.lights(), List.of(scene.objects().get(0), scene.objects().get(3), scene.objects().get(4)));
         Image sphereOnly = Renders.project(without);
         int w = scene.settings().width(), mid = w / 2;
         for (int k = 0; k < w; k++) {
@@ -196,13 +197,14 @@ class ParallelRaysTest {
                 }
             }
         }
-        // Everywhere, the floor is never seen: the eye stands on it.
+        // Everywhere, the floor and the two triangles are never hit: the eye stands in their planes.
         PrimaryRays rays = new PrimaryRays(scene.camera(), w, w);
         for (int j = 0; j < w; j++) {
             for (int i = 0; i < w; i++) {
                 Ray ray = rays.through(i + 0.5, j + 0.5);
-                assertEquals(INF, scene.objects().get(0).shape().intersect(ray, INF, 0));
-                assertEquals(INF, scene.objects().get(1).shape().intersect(ray, INF, 0));
+                for (int k = 0; k < 3; k++) {
+                    assertEquals(INF, scene.objects().get(k).shape().intersect(ray, INF, 0));
+                }
             }
         }
     }

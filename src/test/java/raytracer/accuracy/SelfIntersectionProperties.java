@@ -90,7 +90,7 @@ class SelfIntersectionProperties {
         SurfacePoint sp = cfg.shape().surfaceAt(cfg.ray(), t, 0);
         double scale = Math.ulp(Math.max(sp.point().maxAbs(), sp.magnitude()));
         double off = distance(cfg.shape(), sp.point()) / scale;
-        STATS.record("ours", cfg.kind(), 0, off, false);
+        STATS.record("ours", cfg.kind(), 0, off, 1, false);
         assertTrue(off <= RayOffset.OFFSET_ULPS / 4, "hit point " + off + " ulps off the surface");
 
         Vec3 n = sp.normal();

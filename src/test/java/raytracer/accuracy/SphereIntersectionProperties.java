@@ -144,14 +144,13 @@ class SphereIntersectionProperties {
         double textbook = Textbook.sphere(cfg.ray(), Double.POSITIVE_INFINITY, cfg.centre().x(), cfg.centre().y(),
                 cfg.centre().z(), cfg.radius(), 0);
         double scale = Math.ulp(cfg.ray().origin().minus(cfg.centre()).length());
-        record("ours", cfg, ours, exact, scale, clearHit);
-        record("textbook", cfg, textbook, exact, scale, clearHit);
+        double halfChord = roots[1].subtract(roots[0]).doubleValue() / 2;
+        double kappa = Math.max(1, cfg.ray().origin().minus(cfg.centre()).length() / halfChord);
+        record("ours", cfg, ours, exact, scale, kappa, clearHit);
+        record("textbook", cfg, textbook, exact, scale, kappa, clearHit);
         if (ours < Double.POSITIVE_INFINITY) {
             double forward = Exact.ulps(ours, exact);
             double backward = backward(cfg, ours) / scale;
-            double halfChord = roots[1].subtract(roots[0]).doubleValue() / 2;
-            double kappa = Math.max(1, cfg.ray().origin().minus(cfg.centre()).length() / halfChord);
-            STATS.record("ours/kappa", cfg.family(), forward / kappa, 0, false);
             assertTrue(forward <= MAX_FORWARD_ULPS_PER_KAPPA * kappa, "t off by " + forward + " ulps: " + cfg);
             assertTrue(backward <= MAX_BACKWARD_ULPS, "point off the surface by " + backward + " ulps: " + cfg);
         } else {
@@ -159,12 +158,13 @@ class SphereIntersectionProperties {
         }
     }
 
-    static void record(String method, Config cfg, double t, BigDecimal exact, double scale, boolean clearHit) {
+    static void record(String method, Config cfg, double t, BigDecimal exact, double scale, double kappa,
+                       boolean clearHit) {
         if (t == Double.POSITIVE_INFINITY || !Double.isFinite(t)) {
-            STATS.record(method, cfg.family(), 0, 0, clearHit);
+            STATS.record(method, cfg.family(), 0, 0, kappa, clearHit);
             return;
         }
-        STATS.record(method, cfg.family(), Exact.ulps(t, exact), backward(cfg, t) / scale, false);
+        STATS.record(method, cfg.family(), Exact.ulps(t, exact), backward(cfg, t) / scale, kappa, false);
     }
 
     /** |‖o + t d - c‖ - r|, with o + t d exact. */

@@ -119,21 +119,20 @@ class TriangleIntersectionProperties {
         double scale = Math.ulp(m);
         double t = exact[0].doubleValue();
         double kappa = Math.max(1, m / (t * Math.abs(tri.normal().dot(cfg.ray().direction()))));
-        record("ours", cfg, ours, exact[0], scale);
-        record("textbook", cfg, textbook, exact[0], scale);
+        record("ours", cfg, ours, exact[0], scale, kappa);
+        record("textbook", cfg, textbook, exact[0], scale, kappa);
         assertTrue(ours < Double.POSITIVE_INFINITY, "missed: " + cfg);
         double forward = Exact.ulps(ours, exact[0]);
-        STATS.record("ours/kappa", cfg.family(), forward / kappa, 0, false);
         assertTrue(forward <= MAX_FORWARD_ULPS_PER_KAPPA * kappa, "t off by " + forward + " ulps, kappa " + kappa);
         double backward = backward(cfg, ours) / scale;
         assertTrue(backward <= MAX_BACKWARD_ULPS, "off the plane by " + backward + " ulps: " + cfg);
     }
 
-    static void record(String method, Config cfg, double t, BigDecimal exact, double scale) {
+    static void record(String method, Config cfg, double t, BigDecimal exact, double scale, double kappa) {
         if (!(t < Double.POSITIVE_INFINITY)) {
-            STATS.record(method, cfg.family(), 0, 0, true);
+            STATS.record(method, cfg.family(), 0, 0, kappa, true);
         } else {
-            STATS.record(method, cfg.family(), Exact.ulps(t, exact), backward(cfg, t) / scale, false);
+            STATS.record(method, cfg.family(), Exact.ulps(t, exact), backward(cfg, t) / scale, kappa, false);
         }
     }
 
