@@ -1,4 +1,4 @@
-package raytracer.accuracy;
+package raytracer.hardcases;
 
 import raytracer.geometry.Aabb;
 import raytracer.geometry.Plane;

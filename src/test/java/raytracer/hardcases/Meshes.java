@@ -1,4 +1,4 @@
-package raytracer.accuracy;
+package raytracer.hardcases;
 
 import java.util.ArrayList;
 import java.util.List;

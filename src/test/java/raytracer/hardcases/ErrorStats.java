@@ -1,4 +1,4 @@
-package raytracer.accuracy;
+package raytracer.hardcases;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;

@@ -1,4 +1,4 @@
-package raytracer.accuracy;
+package raytracer.hardcases;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -11,7 +11,7 @@ import raytracer.math.Vec3;
  * Writes the hard-case scene files that hold tessellated meshes ({@code closed-mesh.scene},
  * {@code grazing-mesh.scene}) from {@link Meshes}, with every coordinate written so that it
  * reads back as the same double. Run from the repository root:
- * {@code java -cp target/classes:target/test-classes raytracer.accuracy.HardSceneFiles}.
+ * {@code java -cp target/classes:target/test-classes raytracer.hardcases.HardSceneFiles}.
  */
 final class HardSceneFiles {
 
@@ -38,7 +38,7 @@ final class HardSceneFiles {
                 // triangles; each pole is a fan of 24 triangles around one vertex), seen from an
                 // oblique camera and with the pole facing the image's centre. No ray may pass
                 // between two triangles, so no background pixel lies inside the silhouette.
-                // Written by raytracer.accuracy.HardSceneFiles.
+                // Written by raytracer.hardcases.HardSceneFiles.
                 image  { width 64  height 64 }
                 camera { position <0.3, -0.7, 4.1>  look_at <0, 0, 0>  up <0.1, 1, 0.2>  fov 30 }
                 ambient 0.3
@@ -49,7 +49,7 @@ final class HardSceneFiles {
                 // Hard case 7: a tessellated sphere (12 bands, 24 segments) alone, lit from the side
                 // so that its terminator, where the light is 85 to 90 degrees from the normal, runs
                 // down the middle of the picture. It is a mirror: its reflected rays must all see
-                // the sky, and no facet may shadow itself. Written by raytracer.accuracy.HardSceneFiles.
+                // the sky, and no facet may shadow itself. Written by raytracer.hardcases.HardSceneFiles.
                 image  { width 64  height 64 }
                 camera { position <0, 0.5, 4>  look_at <0, 0, 0>  up <0, 1, 0>  fov 36 }
                 render { depth 5 }

@@ -1,4 +1,4 @@
-package raytracer.accuracy;
+package raytracer.hardcases;
 
 import java.math.BigDecimal;
 import java.math.MathContext;

@@ -1,4 +1,4 @@
-package raytracer.accuracy;
+package raytracer.hardcases;
 
 import java.util.List;
 import raytracer.geometry.Shape;

@@ -1,4 +1,4 @@
-package raytracer.accuracy;
+package raytracer.hardcases;
 
 import java.nio.file.Path;
 import java.util.List;
@@ -14,9 +14,9 @@ import raytracer.scene.SceneObject;
 /**
  * Renders the pictures of {@code docs/accuracy.md} into {@code docs/images/hard-*.png}: each hard
  * scene by the project, and where the textbook methods fail, their picture beside it, with the
- * pixels that break the case's criterion painted red. Run from the repository root after
- * {@code mvn test-compile}, with the test classpath:
- * {@code java -cp target/classes:target/test-classes:$(cat cp.txt) raytracer.accuracy.HardCasePictures}.
+ * pixels that break the case's criterion painted red. Run from the repository root:
+ * {@code mvn -B -q test-compile dependency:build-classpath -Dmdep.outputFile=target/cp.txt}, then
+ * {@code java -cp target/classes:target/test-classes:$(cat target/cp.txt) raytracer.hardcases.HardCasePictures}.
  */
 final class HardCasePictures {
 

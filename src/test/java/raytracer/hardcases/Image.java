@@ -1,4 +1,4 @@
-package raytracer.accuracy;
+package raytracer.hardcases;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
