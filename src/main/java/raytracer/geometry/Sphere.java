@@ -24,8 +24,8 @@ public final class Sphere implements Shape {
      * {@code |f| (|f| + r)}: the computed {@code |f|} carries at most 3.5 ulps (the subtraction
      * {@code f = o - centre}, the squares, the sum and the square root), which gives an error of
      * {@code c} below {@code 3.5 u |f| (|f| + r) + 6.5 u |c|} with {@code u = 2^-53}; 16 u covers
-     * both terms with room to spare. A ray origin within about {@code 8 u r} of the surface is
-     * therefore treated as lying on it.
+     * both terms with room to spare. A ray origin within about {@code 16 u r} (8 ulps of the
+     * radius) of the surface is therefore treated as lying on it.
      */
     static final double C_ROUNDING = 0x1p-49;
 
@@ -89,7 +89,7 @@ public final class Sphere implements Shape {
         if (far > 0 && far < tMax) {
             return far;
         }
-        return Double.POSITIVE_INFINITY; // also NaN, which finite inputs cannot produce
+        return Double.POSITIVE_INFINITY; // also for NaN, should an origin far out of range overflow
     }
 
     @Override
