@@ -57,7 +57,9 @@ class BvhImageTest {
 
     static Stream<Path> sceneFiles() throws IOException {
         try (Stream<Path> s = Files.walk(Path.of("scenes"))) {
-            return s.filter(p -> p.toString().endsWith(".scene")).sorted().toList().stream();
+            // scenes/hard/invalid holds files that must fail to parse (hard case 11).
+            return s.filter(p -> p.toString().endsWith(".scene") && !p.getParent().endsWith("invalid"))
+                    .sorted().toList().stream();
         }
     }
 
