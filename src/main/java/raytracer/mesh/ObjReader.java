@@ -40,6 +40,10 @@ import raytracer.geometry.TriangleMesh;
  * <p>Triangles whose corners are collinear or coincide have no normal and cannot be shaded; they
  * are dropped and counted in {@link Result#degenerateDropped()}. Vertex normals are kept only when
  * every face corner names one (else the mesh is flat-shaded), and only when asked for.
+ *
+ * <p>Triangles keep the file's order (triangle {@code i} of the mesh is the {@code i}-th one the
+ * faces give); vertices are renumbered in the order the triangles first use them, so that
+ * neighbouring triangles read neighbouring memory.
  */
 public final class ObjReader {
 
@@ -193,9 +197,38 @@ public final class ObjReader {
             if (kept == 0) {
                 throw new ObjException(file, 0, "every face of the file is degenerate");
             }
-            TriangleMesh mesh = TriangleMesh.adopt(positions, Arrays.copyOf(tri, kept),
+            int[] triangles = Arrays.copyOf(tri, kept);
+            positions = inFirstUseOrder(positions, triangles);
+            TriangleMesh mesh = TriangleMesh.adopt(positions, triangles,
                     normals ? Arrays.copyOf(vn, nn3) : null, normals ? Arrays.copyOf(triN, kept) : null);
             return new Result(mesh, nv3 / 3, nn3 / 3, nt, faces, nt3 / 3, dropped);
+        }
+
+        /**
+         * The vertices renumbered in the order the triangles first use them (those no triangle
+         * uses keep their order, after the others), and {@code triangles} rewritten to match. The
+         * triangles, and so the primitive numbers, keep the file's order; a triangle's vertices
+         * then usually lie next to those of the triangles before it, which is what the BVH build
+         * and the shading of hits read.
+         */
+        private static double[] inFirstUseOrder(double[] positions, int[] triangles) {
+            int nv = positions.length / 3;
+            int[] map = new int[nv];
+            Arrays.fill(map, -1);
+            int next = 0;
+            for (int i = 0; i < triangles.length; i++) {
+                int v = triangles[i];
+                if (map[v] < 0) {
+                    map[v] = next++;
+                }
+                triangles[i] = map[v];
+            }
+            double[] out = new double[positions.length];
+            for (int v = 0; v < nv; v++) {
+                int to = map[v] >= 0 ? map[v] : next++;
+                System.arraycopy(positions, 3 * v, out, 3 * to, 3);
+            }
+            return out;
         }
 
         private static final java.util.Set<String> IGNORED = java.util.Set.of(
