@@ -1,11 +1,16 @@
 package raytracer.accuracy;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import raytracer.geometry.Plane;
 import raytracer.geometry.Shape;
 import raytracer.geometry.Sphere;
 import raytracer.geometry.Triangle;
+import raytracer.lang.SceneException;
+import raytracer.lang.SceneParser;
 import raytracer.math.Rgb;
 import raytracer.math.Vec3;
 import raytracer.scene.Cutoff;
@@ -39,8 +44,26 @@ public final class StudyScenes {
                 reflections(settings), false, true));
         scenes.add(new StudyScene("mirrors", "two facing mirrors (ks C = 0.45), depth 12",
                 mirrors(settings.withDepth(12)), false, true));
+        bunny(settings).ifPresent(b -> scenes.add(new StudyScene("bunny",
+                "the Stanford bunny (69,451 triangles) on a floor, one light with shadows", b, true, false)));
         return List.copyOf(scenes);
     }
+
+    /** The bench scene of the Stanford bunny, when the shared test models are beside the repository. */
+    static Optional<Scene> bunny(RenderSettings settings) {
+        if (!Files.isReadable(BUNNY_MODEL) || !Files.isReadable(BUNNY_SCENE)) {
+            return Optional.empty();
+        }
+        try {
+            Scene s = SceneParser.parse(BUNNY_SCENE);
+            return Optional.of(s.withSettings(settings.withDepth(s.settings().depth())));
+        } catch (SceneException e) {
+            throw new IllegalStateException("the bunny scene does not parse:\n" + e.getMessage(), e);
+        }
+    }
+
+    private static final Path BUNNY_SCENE = Path.of("bench", "bunny.scene");
+    private static final Path BUNNY_MODEL = Path.of("..", "shared", "models", "stanford-bunny.obj");
 
     private static Scene scene(RenderSettings settings, double ambient, List<DirectionalLight> lights,
                                List<SceneObject> objects) {
