@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -14,7 +15,6 @@ import raytracer.accuracy.AccuracyStudy;
 import raytracer.accuracy.SpeedErrorReport;
 import raytracer.accuracy.StudyScene;
 import raytracer.accuracy.StudyScenes;
-import raytracer.render.Renderer;
 
 /** {@code accuracy [--out DIR]}: the speed-versus-error study and its report. */
 @Command(name = "accuracy", mixinStandardHelpOptions = true,
@@ -53,9 +53,8 @@ public final class AccuracyCommand implements Callable<Integer> {
                     "(at most 15 rounds; default: ${DEFAULT-VALUE}). 0 makes exactly --runs rounds."})
     double secondsPerSetting;
 
-    @Option(names = "--threads", paramLabel = "N", defaultValue = "0",
-            description = "Worker threads (default: one per core).")
-    int threads;
+    @Mixin
+    ThreadsOption threads;
 
     @Option(names = "--quiet", description = "Print nothing but errors.")
     boolean quiet;
@@ -67,7 +66,7 @@ public final class AccuracyCommand implements Callable<Integer> {
             err.println("error: --width, --height and --runs must be positive, --seconds-per-setting not negative");
             return Main.SCENE_ERROR;
         }
-        int workers = threads > 0 ? threads : Renderer.defaultThreads();
+        int workers = threads.resolve();
         AccuracyStudy.Config standard = AccuracyStudy.Config.standard(workers);
         AccuracyStudy.Config config = new AccuracyStudy.Config(width, height, workers, standard.referenceSamples(),
                 runs, Math.max(runs, standard.maxRuns()), secondsPerSetting);

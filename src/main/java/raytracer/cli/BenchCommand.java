@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -55,8 +56,8 @@ public final class BenchCommand implements Callable<Integer> {
     @Option(names = "--size", defaultValue = "800", paramLabel = "N", description = "Image size N x N (default: ${DEFAULT-VALUE}).")
     int size;
 
-    @Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: one per core).")
-    int threads;
+    @Mixin
+    ThreadsOption threads;
 
     @Option(names = "--runs", defaultValue = "3", paramLabel = "N",
             description = "Renders per scene; the best is reported (default: ${DEFAULT-VALUE}).")
@@ -75,7 +76,7 @@ public final class BenchCommand implements Callable<Integer> {
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        int workers = threads > 0 ? threads : Renderer.defaultThreads();
+        int workers = threads.resolve();
         if (runs < 1 || size < 1) {
             err.println("error: --runs and --size must be at least 1");
             return Main.SCENE_ERROR;

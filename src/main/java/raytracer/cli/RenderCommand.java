@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -70,8 +71,8 @@ public final class RenderCommand implements Callable<Integer> {
                     "step; 'off' follows every path to the depth bound (default: the scene's, else auto)."})
     String cutoff;
 
-    @Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: one per core).")
-    int threads;
+    @Mixin
+    ThreadsOption threads;
 
     @Option(names = "--quiet", description = "Print nothing but errors.")
     boolean quiet;
@@ -84,7 +85,7 @@ public final class RenderCommand implements Callable<Integer> {
                     + ImageFormat.supported());
             return Main.SCENE_ERROR;
         }
-        int workers = threads > 0 ? threads : Renderer.defaultThreads();
+        int workers = threads.resolve();
 
         long t0 = System.nanoTime();
         Warmup warmup = Warmup.start();

@@ -115,6 +115,9 @@ class CommandLineTest {
     void badUsageExitsWith2() {
         assertEquals(2, run("render", "scenes/sphere.scene").code()); // no -o
         assertEquals(2, run("render", "scenes/sphere.scene", "-o", "x.png", "--width", "0").code());
+        Run r = run("render", "scenes/sphere.scene", "-o", "x.png", "--threads", "0");
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("--threads must be at least 1, got 0"), r.err());
     }
 
     @ParameterizedTest
