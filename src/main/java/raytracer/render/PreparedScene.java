@@ -21,8 +21,12 @@ public final class PreparedScene {
     final Intersector world;
     final Shape[] shapes;
     final Material[] materials;
+    /** The statement that made each shape ({@code "sphere"}, ...), for the pixel inspector. */
+    final String[] kinds;
     /** Unit directions toward the lights, and their intensities, as parallel arrays. */
     final double[] lx, ly, lz, lr, lg, lb;
+    /** Index in {@code scene.lights()} of each light kept. */
+    final int[] lightIndex;
     final double ar, ag, ab;
     final double bgr, bgg, bgb;
     final int depth;
@@ -38,7 +42,11 @@ public final class PreparedScene {
         List<SceneObject> objects = scene.objects();
         this.shapes = objects.stream().map(SceneObject::shape).toArray(Shape[]::new);
         this.materials = objects.stream().map(SceneObject::material).toArray(Material[]::new);
-        List<DirectionalLight> lights = scene.lights().stream().filter(l -> !l.intensity().isBlack()).toList();
+        this.kinds = objects.stream().map(SceneObject::kind).toArray(String[]::new);
+        List<DirectionalLight> all = scene.lights();
+        this.lightIndex = java.util.stream.IntStream.range(0, all.size())
+                .filter(i -> !all.get(i).intensity().isBlack()).toArray();
+        List<DirectionalLight> lights = java.util.Arrays.stream(lightIndex).mapToObj(all::get).toList();
         int n = lights.size();
         lx = new double[n];
         ly = new double[n];

@@ -28,6 +28,10 @@ import raytracer.shading.Material;
  * material has neither diffuse nor specular response, no reflected ray where {@code ks C} is
  * black or the bound is reached.
  *
+ * <p>{@link #explain} runs the same loop with a {@link ShadingTrace.Recorder} that notes each
+ * term as it is computed (the pixel inspector shows them); on the render path the recorder is
+ * null and each note costs one test of a local variable.
+ *
  * <p>Not thread-safe: each render worker owns one (it counts the rays it traces).
  */
 public final class Tracer {
@@ -46,15 +50,36 @@ public final class Tracer {
 
     /** The colour seen along {@code ray}, written to {@code out[0..2]}. */
     public void trace(Ray ray, double[] out) {
+        trace(ray, out, null);
+    }
+
+    /**
+     * The colour seen along {@code ray} with every term that made it: the same computation as
+     * {@link #trace(Ray, double[])}, whose result it returns as {@link ShadingTrace#color()}.
+     */
+    public ShadingTrace explain(Ray ray) {
+        ShadingTrace.Recorder recorder = new ShadingTrace.Recorder(s);
+        double[] out = new double[3];
+        trace(ray, out, recorder);
+        return recorder.result(out[0], out[1], out[2]);
+    }
+
+    private void trace(Ray ray, double[] out, ShadingTrace.Recorder rec) {
         double cr = 0, cg = 0, cb = 0;  // C_r accumulated
         double wr = 1, wg = 1, wb = 1;  // weight of the current path: prod of ks C
         for (int bounce = 0; ; bounce++) {
             rays++;
+            if (rec != null) {
+                rec.ray(bounce, ray, wr, wg, wb);
+            }
             Hit hit = s.world.closestHit(ray, Double.POSITIVE_INFINITY);
             if (hit == null) {
                 cr += wr * s.bgr;
                 cg += wg * s.bgg;
                 cb += wb * s.bgb;
+                if (rec != null) {
+                    rec.miss(s.bgr, s.bgg, s.bgb);
+                }
                 break;
             }
             Material m = s.materials[hit.shape()];
@@ -75,6 +100,9 @@ public final class Tracer {
 
             // kd Ia C
             double lr = kd * s.ar * kr, lg = kd * s.ag * kg, lb = kd * s.ab * kb;
+            if (rec != null) {
+                rec.hit(hit.shape(), hit.t(), sp.point(), n, m, lr, lg, lb);
+            }
 
             Vec3 origin = null; // where secondary rays start, computed once if needed
             if ((kd > 0 || ks > 0) && !m.color().isBlack()) {
@@ -82,6 +110,9 @@ public final class Tracer {
                     double ljx = s.lx[j], ljy = s.ly[j], ljz = s.lz[j];
                     double nl = nx * ljx + ny * ljy + nz * ljz;
                     if (!(nl > 0)) {
+                        if (rec != null) {
+                            rec.light(j, ShadingTrace.Visibility.BEHIND, nl);
+                        }
                         continue; // the light is behind the surface: no shadow ray
                     }
                     if (origin == null) {
@@ -90,22 +121,32 @@ public final class Tracer {
                     rays++;
                     if (s.world.occluded(new Ray(origin.x(), origin.y(), origin.z(), ljx, ljy, ljz),
                             Double.POSITIVE_INFINITY)) {
+                        if (rec != null) {
+                            rec.light(j, ShadingTrace.Visibility.SHADOWED, nl);
+                        }
                         continue;
                     }
                     // kd (N.L_j) I_j C
                     double diffuse = kd * nl;
                     // ks (N.H_j)^n I_j C with H_j = normalize(L_j - dir)
-                    double specular = 0;
+                    double specular = 0, nh = 0;
                     if (ks > 0) {
                         double hx = ljx - dx, hy = ljy - dy, hz = ljz - dz;
                         double hl = Math.sqrt(hx * hx + hy * hy + hz * hz);
-                        double nh = (nx * hx + ny * hy + nz * hz) / hl;
+                        nh = (nx * hx + ny * hy + nz * hz) / hl;
                         specular = nh > 0 ? ks * Math.pow(nh, m.n()) : 0;
                     }
                     double f = diffuse + specular;
                     lr += f * s.lr[j] * kr;
                     lg += f * s.lg[j] * kg;
                     lb += f * s.lb[j] * kb;
+                    if (rec != null) {
+                        rec.visible(j, nl, nh, diffuse, specular, f);
+                    }
+                }
+            } else if (rec != null) {
+                for (int j = 0; j < s.lx.length; j++) {
+                    rec.light(j, ShadingTrace.Visibility.NO_RESPONSE, nx * s.lx[j] + ny * s.ly[j] + nz * s.lz[j]);
                 }
             }
             cr += wr * lr;
@@ -113,7 +154,11 @@ public final class Tracer {
             cb += wb * lb;
 
             // ks C C_refl: only while the bound allows and ks C is not black
-            if (bounce >= s.depth || !m.reflects()) {
+            boolean reflect = bounce < s.depth && m.reflects();
+            if (rec != null) {
+                rec.endHit(lr, lg, lb, reflect);
+            }
+            if (!reflect) {
                 break;
             }
             wr *= ks * kr;
