@@ -1,0 +1,227 @@
+package raytracer.ui;
+
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Font;
+import java.io.IOException;
+import java.io.InputStream;
+import java.util.ArrayList;
+import java.util.List;
+import javax.swing.JPanel;
+import javax.swing.event.DocumentEvent;
+import javax.swing.event.DocumentListener;
+import javax.swing.text.BadLocationException;
+import javax.swing.text.Element;
+import org.fife.ui.rsyntaxtextarea.AbstractTokenMakerFactory;
+import org.fife.ui.rsyntaxtextarea.RSyntaxDocument;
+import org.fife.ui.rsyntaxtextarea.RSyntaxTextArea;
+import org.fife.ui.rsyntaxtextarea.Theme;
+import org.fife.ui.rsyntaxtextarea.TokenMakerFactory;
+import org.fife.ui.rsyntaxtextarea.folding.CurlyFoldParser;
+import org.fife.ui.rsyntaxtextarea.folding.FoldParserManager;
+import org.fife.ui.rsyntaxtextarea.parser.AbstractParser;
+import org.fife.ui.rsyntaxtextarea.parser.DefaultParseResult;
+import org.fife.ui.rsyntaxtextarea.parser.DefaultParserNotice;
+import org.fife.ui.rsyntaxtextarea.parser.ParseResult;
+import org.fife.ui.rsyntaxtextarea.parser.ParserNotice;
+import org.fife.ui.rtextarea.RTextScrollPane;
+import raytracer.lang.SceneError;
+
+/**
+ * The scene editor: RSyntaxTextArea with the scene language's highlighting, line numbers, code
+ * folding on braces, undo, and the scene errors of the last render marked in place (underlined,
+ * with the message as tooltip and a mark in the gutter). Tells whether its text differs from the
+ * text last loaded or saved. Used on the event thread only.
+ */
+final class SceneEditor extends JPanel {
+
+    private static final Color ERROR_COLOR = new Color(0xE0, 0x30, 0x30);
+
+    static {
+        AbstractTokenMakerFactory factory = (AbstractTokenMakerFactory) TokenMakerFactory.getDefaultInstance();
+        factory.putMapping(SceneTokenMaker.SYNTAX_STYLE, SceneTokenMaker.class.getName());
+        FoldParserManager.get().addFoldParserMapping(SceneTokenMaker.SYNTAX_STYLE, new CurlyFoldParser());
+    }
+
+    private final RSyntaxTextArea area = new RSyntaxTextArea(30, 60);
+    private final RTextScrollPane scroll;
+    private final ErrorMarks marks = new ErrorMarks();
+    private String savedText = "";
+    private boolean dirty;
+    private Runnable dirtyListener = () -> {
+    };
+
+    SceneEditor() {
+        super(new BorderLayout());
+        area.setName("editor");
+        area.setSyntaxEditingStyle(SceneTokenMaker.SYNTAX_STYLE);
+        applyTheme(area);
+        area.setCodeFoldingEnabled(true);
+        area.setAntiAliasingEnabled(true);
+        area.setTabSize(4);
+        area.setTabsEmulated(true);
+        area.setMarkOccurrences(true);
+        area.setHighlightCurrentLine(true);
+        area.setPaintTabLines(true);
+        area.setAnimateBracketMatching(false);
+        area.addParser(marks);
+        scroll = new RTextScrollPane(area, true);
+        scroll.setIconRowHeaderEnabled(true);
+        scroll.setBorder(null);
+        add(scroll, BorderLayout.CENTER);
+        area.getDocument().addDocumentListener(new DocumentListener() {
+            @Override
+            public void insertUpdate(DocumentEvent e) {
+                changed();
+            }
+
+            @Override
+            public void removeUpdate(DocumentEvent e) {
+                changed();
+            }
+
+            @Override
+            public void changedUpdate(DocumentEvent e) {
+            }
+        });
+    }
+
+    private static void applyTheme(RSyntaxTextArea area) {
+        try (InputStream in = RSyntaxTextArea.class.getResourceAsStream("/org/fife/ui/rsyntaxtextarea/themes/idea.xml")) {
+            if (in != null) {
+                Theme.load(in).apply(area);
+            }
+        } catch (IOException e) {
+            // keep the built-in colours
+        }
+        area.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 13));
+    }
+
+    RSyntaxTextArea textArea() {
+        return area;
+    }
+
+    /** Called when the text becomes different from, or equal again to, the saved text. */
+    void onDirtyChange(Runnable r) {
+        this.dirtyListener = r;
+    }
+
+    /** Replaces the text, forgets the undo history and counts the text as saved. */
+    void load(String text) {
+        area.setText(text);
+        area.discardAllEdits();
+        area.setCaretPosition(0);
+        savedText = area.getText();
+        setDirty(false);
+    }
+
+    String text() {
+        return area.getText();
+    }
+
+    /** The current text is now what is on disk. */
+    void markSaved() {
+        savedText = area.getText();
+        setDirty(false);
+    }
+
+    boolean isDirty() {
+        return dirty;
+    }
+
+    private void changed() {
+        setDirty(!area.getText().equals(savedText));
+    }
+
+    private void setDirty(boolean d) {
+        if (d != dirty) {
+            dirty = d;
+            dirtyListener.run();
+        }
+    }
+
+    /** Marks {@code errors} in the text (an empty list clears the marks). */
+    void showErrors(List<SceneError> errors) {
+        marks.errors = List.copyOf(errors);
+        area.forceReparsing(marks);
+    }
+
+    /** Offsets of the marked errors, as the editor shows them (for tests). */
+    List<ParserNotice> errorNotices() {
+        return area.getParserNotices();
+    }
+
+    /** Puts the caret on 1-based (line, column) and selects {@code length} characters. */
+    void goTo(int line, int column, int length) {
+        int start = offsetOf(line, column);
+        int lineEnd = lineEnd(line);
+        area.setCaretPosition(Math.min(lineEnd, start + Math.max(0, length)));
+        area.moveCaretPosition(start);
+        area.requestFocusInWindow();
+    }
+
+    /** The document offset of 1-based (line, column), clamped into the document. */
+    int offsetOf(int line, int column) {
+        Element root = area.getDocument().getDefaultRootElement();
+        int l = Math.max(0, Math.min(root.getElementCount() - 1, line - 1));
+        Element e = root.getElement(l);
+        int max = Math.max(e.getStartOffset(), e.getEndOffset() - 1);
+        return Math.min(max, e.getStartOffset() + Math.max(0, column - 1));
+    }
+
+    private int lineEnd(int line) {
+        Element root = area.getDocument().getDefaultRootElement();
+        Element e = root.getElement(Math.max(0, Math.min(root.getElementCount() - 1, line - 1)));
+        return Math.max(e.getStartOffset(), e.getEndOffset() - 1);
+    }
+
+    /** 1-based line and column of the caret. */
+    int[] caretLineColumn() {
+        int dot = area.getCaretPosition();
+        Element root = area.getDocument().getDefaultRootElement();
+        int l = root.getElementIndex(dot);
+        return new int[] {l + 1, dot - root.getElement(l).getStartOffset() + 1};
+    }
+
+    /**
+     * Hands the errors of the last render to the editor's notice machinery; positions are turned
+     * into offsets against the document as it is when the editor asks, so that a mark stays on
+     * its line while lines above it are edited.
+     */
+    private final class ErrorMarks extends AbstractParser {
+        List<SceneError> errors = List.of();
+
+        @Override
+        public ParseResult parse(RSyntaxDocument doc, String style) {
+            DefaultParseResult result = new DefaultParseResult(this);
+            Element root = doc.getDefaultRootElement();
+            result.setParsedLines(0, root.getElementCount() - 1);
+            List<ParserNotice> notices = new ArrayList<>();
+            for (SceneError e : errors) {
+                int line = Math.max(0, Math.min(root.getElementCount() - 1, e.line() - 1));
+                Element el = root.getElement(line);
+                int lineLength = Math.max(0, el.getEndOffset() - 1 - el.getStartOffset());
+                int col = Math.max(0, Math.min(lineLength, e.column() - 1));
+                int len = Math.max(1, Math.min(Math.max(1, e.length()), lineLength - col));
+                DefaultParserNotice n = new DefaultParserNotice(this, e.message(), line, el.getStartOffset() + col, len);
+                n.setLevel(ParserNotice.Level.ERROR);
+                n.setColor(ERROR_COLOR);
+                n.setToolTipText(e.line() + ":" + e.column() + ": " + e.message());
+                notices.add(n);
+            }
+            notices.forEach(result::addNotice);
+            return result;
+        }
+    }
+
+    /** The text of 1-based line {@code line} (for tests and messages). */
+    String lineText(int line) {
+        Element root = area.getDocument().getDefaultRootElement();
+        Element e = root.getElement(line - 1);
+        try {
+            return area.getText(e.getStartOffset(), e.getEndOffset() - 1 - e.getStartOffset());
+        } catch (BadLocationException ex) {
+            return "";
+        }
+    }
+}

@@ -1,0 +1,193 @@
+package raytracer.ui;
+
+import java.util.Set;
+import javax.swing.text.Segment;
+import org.fife.ui.rsyntaxtextarea.Token;
+import org.fife.ui.rsyntaxtextarea.TokenMakerBase;
+
+/**
+ * Splits one line of the scene language into coloured tokens for the editor: statements
+ * ({@code sphere}, {@code camera}...), field names ({@code radius}, {@code kd}...), the
+ * {@code rgb} constructor, numbers, {@code #rrggbb} colours, strings, {@code //} and {@code /* *}{@code /} comments (the
+ * latter across lines), punctuation and names. A small hand lexer, independent of the grammar's
+ * parser: it only colours and never rejects anything but stray characters. Not thread-safe (the
+ * editor owns one).
+ */
+public final class SceneTokenMaker extends TokenMakerBase {
+
+    /** The style key under which the editor finds this token maker. */
+    public static final String SYNTAX_STYLE = "text/x-raytracer-scene";
+
+    /** Top-level statements and object kinds. */
+    static final Set<String> STATEMENTS = Set.of("image", "camera", "render", "ambient", "background", "light",
+            "material", "sphere", "plane", "triangle", "mesh", "point_light");
+
+    /** Kinds of a statement (light kinds). */
+    static final Set<String> KINDS = Set.of("directional");
+
+    /** Field names inside statements. */
+    static final Set<String> FIELDS = Set.of("width", "height", "distance", "fov", "position", "look_at", "up",
+            "depth", "samples", "direction", "intensity", "color", "kd", "ks", "n", "center", "radius", "point",
+            "normal", "vertices", "file");
+
+    /** Value constructors. */
+    static final Set<String> FUNCTIONS = Set.of("rgb");
+
+    @Override
+    public String[] getLineCommentStartAndEnd(int languageIndex) {
+        return new String[] {"//", null};
+    }
+
+    @Override
+    public boolean getCurlyBracesDenoteCodeBlocks(int languageIndex) {
+        return true;
+    }
+
+    @Override
+    public boolean getMarkOccurrencesOfTokenType(int type) {
+        return type == Token.IDENTIFIER;
+    }
+
+    @Override
+    public Token getTokenList(Segment text, int initialTokenType, int startOffset) {
+        resetTokenList();
+        char[] a = text.array;
+        int begin = text.offset, end = text.offset + text.count;
+        int shift = startOffset - begin; // document offset of a[i] is i + shift
+        int i = begin;
+        if (initialTokenType == Token.COMMENT_MULTILINE) {
+            int close = indexOfCommentEnd(a, i, end);
+            if (close < 0) {
+                addToken(a, i, end - 1, Token.COMMENT_MULTILINE, i + shift);
+                return firstToken; // the comment goes on to the next line
+            }
+            addToken(a, i, close + 1, Token.COMMENT_MULTILINE, i + shift);
+            i = close + 2;
+        }
+        while (i < end) {
+            char c = a[i];
+            int start = i;
+            if (c == ' ' || c == '\t' || c == '\f' || c == '\r') {
+                while (i < end && (a[i] == ' ' || a[i] == '\t' || a[i] == '\f' || a[i] == '\r')) {
+                    i++;
+                }
+                addToken(a, start, i - 1, Token.WHITESPACE, start + shift);
+            } else if (c == '/' && i + 1 < end && a[i + 1] == '/') {
+                addToken(a, start, end - 1, Token.COMMENT_EOL, start + shift);
+                i = end;
+            } else if (c == '/' && i + 1 < end && a[i + 1] == '*') {
+                int close = indexOfCommentEnd(a, i + 2, end);
+                if (close < 0) {
+                    addToken(a, start, end - 1, Token.COMMENT_MULTILINE, start + shift);
+                    return firstToken;
+                }
+                addToken(a, start, close + 1, Token.COMMENT_MULTILINE, start + shift);
+                i = close + 2;
+            } else if (c == '"') {
+                i++;
+                while (i < end && a[i] != '"') {
+                    i += a[i] == '\\' && i + 1 < end ? 2 : 1;
+                }
+                boolean closed = i < end;
+                i = Math.min(end, i + 1);
+                addToken(a, start, i - 1, closed ? Token.LITERAL_STRING_DOUBLE_QUOTE : Token.ERROR_STRING_DOUBLE,
+                        start + shift);
+            } else if (isDigit(c) || (c == '.' || c == '-' || c == '+') && startsNumber(a, i, end)) {
+                i = scanNumber(a, i, end);
+                addToken(a, start, i - 1, Token.LITERAL_NUMBER_FLOAT, start + shift);
+            } else if (c == '#') {
+                i++;
+                while (i < end && (Character.isLetterOrDigit(a[i]) || a[i] == '_')) {
+                    i++;
+                }
+                addToken(a, start, i - 1, Token.LITERAL_NUMBER_HEXADECIMAL, start + shift);
+            } else if (Character.isLetter(c) || c == '_') {
+                while (i < end && (Character.isLetterOrDigit(a[i]) || a[i] == '_')) {
+                    i++;
+                }
+                addToken(a, start, i - 1, wordType(new String(a, start, i - start)), start + shift);
+            } else if ("{}()<>,".indexOf(c) >= 0) {
+                addToken(a, start, start, c == ',' ? Token.OPERATOR : Token.SEPARATOR, start + shift);
+                i++;
+            } else if ("=;:*/+-.".indexOf(c) >= 0) {
+                addToken(a, start, start, Token.OPERATOR, start + shift);
+                i++;
+            } else {
+                addToken(a, start, start, Token.ERROR_CHAR, start + shift);
+                i++;
+            }
+        }
+        addNullToken();
+        return firstToken;
+    }
+
+    static int wordType(String word) {
+        if (STATEMENTS.contains(word)) {
+            return Token.RESERVED_WORD;
+        }
+        if (KINDS.contains(word)) {
+            return Token.RESERVED_WORD_2;
+        }
+        if (FUNCTIONS.contains(word)) {
+            return Token.FUNCTION;
+        }
+        if (FIELDS.contains(word)) {
+            return Token.DATA_TYPE;
+        }
+        return Token.IDENTIFIER;
+    }
+
+    private static boolean isDigit(char c) {
+        return c >= '0' && c <= '9';
+    }
+
+    /** A sign or a dot begins a number only when a digit follows it (after an optional dot). */
+    private static boolean startsNumber(char[] a, int i, int end) {
+        int j = i;
+        if (a[j] == '-' || a[j] == '+') {
+            j++;
+        }
+        if (j < end && a[j] == '.') {
+            j++;
+        }
+        return j < end && isDigit(a[j]);
+    }
+
+    private static int scanNumber(char[] a, int i, int end) {
+        if (a[i] == '-' || a[i] == '+') {
+            i++;
+        }
+        while (i < end && isDigit(a[i])) {
+            i++;
+        }
+        if (i < end && a[i] == '.') {
+            i++;
+            while (i < end && isDigit(a[i])) {
+                i++;
+            }
+        }
+        if (i < end && (a[i] == 'e' || a[i] == 'E')) {
+            int j = i + 1;
+            if (j < end && (a[j] == '-' || a[j] == '+')) {
+                j++;
+            }
+            if (j < end && isDigit(a[j])) {
+                i = j;
+                while (i < end && isDigit(a[i])) {
+                    i++;
+                }
+            }
+        }
+        return i;
+    }
+
+    /** Index of the '*' of the first "*" + "/" at or after {@code from}, or -1. */
+    private static int indexOfCommentEnd(char[] a, int from, int end) {
+        for (int j = from; j + 1 < end; j++) {
+            if (a[j] == '*' && a[j + 1] == '/') {
+                return j;
+            }
+        }
+        return -1;
+    }
+}
