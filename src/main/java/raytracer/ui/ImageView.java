@@ -10,6 +10,7 @@ import java.awt.Graphics;
 import java.awt.Graphics2D;
 import java.awt.Point;
 import java.awt.Rectangle;
+import java.awt.Transparency;
 import java.awt.RenderingHints;
 import java.awt.TexturePaint;
 import java.awt.event.MouseAdapter;
@@ -17,6 +18,7 @@ import java.awt.event.MouseEvent;
 import java.awt.event.MouseWheelEvent;
 import java.awt.geom.Point2D;
 import java.awt.image.BufferedImage;
+import java.awt.image.VolatileImage;
 import java.util.Collection;
 import java.util.List;
 import java.util.function.Supplier;
@@ -26,9 +28,8 @@ import raytracer.render.Tile;
 
 /**
  * Shows the image being rendered: fitted to the component or at any zoom (the mouse wheel zooms
- * about the pointer), panned by dragging. Pixels not rendered yet show a checkerboard (or, while
- * a render of the same size replaces an older image, the older image dimmed); tiles being
- * rendered are marked with corner brackets; the inspected pixel is outlined. Reports the pixel
+ * about the pointer), panned by dragging. Tiles being rendered are marked with corner brackets;
+ * the inspected pixel is outlined. Reports the pixel
  * under the pointer and clicks on pixels to its {@link Listener}.
  *
  * <p>Used on the event thread only.
@@ -54,7 +55,10 @@ final class ImageView extends JComponent {
     private static final Color INSPECT_MARK = new Color(0x00, 0xE5, 0xFF);
 
     private BufferedImage image;
-    private BufferedImage underlay;
+    /** A copy of the image in display memory (the X server's, on Linux), or null. */
+    private VolatileImage cache;
+    /** Whether {@link #cache} must be filled again from {@link #image} as a whole. */
+    private boolean cacheStale = true;
     private Supplier<Collection<Tile>> activeTiles = List::of;
     private Point inspected;
     private boolean fit = true;
@@ -63,14 +67,12 @@ final class ImageView extends JComponent {
     private double centreX, centreY;
     private Listener listener;
     private String emptyText = "";
-    private final TexturePaint checker;
 
     ImageView() {
         setName("imageView");
         setOpaque(true);
         setFocusable(true);
         setPreferredSize(new Dimension(720, 540));
-        checker = checkerboard();
         MouseAdapter mouse = new MouseAdapter() {
             private Point press, last;
             private boolean dragged;
@@ -154,14 +156,18 @@ final class ImageView extends JComponent {
     }
 
     /**
-     * Shows {@code image} (ARGB; alpha 0 where nothing is rendered yet), with {@code underlay}
-     * (or null) dimmed beneath it, and marks the tiles {@code active} returns.
+     * Shows {@code image} and marks the tiles {@code active} returns. {@code image} must still be
+     * the placeholder of {@link Rendering#placeholder} (tiles drawn into it since are painted
+     * with {@link #paintImageArea}): the display copy is then made in display memory, without
+     * copying the whole image there.
+     *
+     * @param overPrevious whether the placeholder is the image shown so far, dimmed
      */
-    void show(BufferedImage image, BufferedImage underlay, Supplier<Collection<Tile>> active) {
+    void show(BufferedImage image, Supplier<Collection<Tile>> active, boolean overPrevious) {
         boolean sameSize = this.image != null && image != null && this.image.getWidth() == image.getWidth()
                 && this.image.getHeight() == image.getHeight();
         this.image = image;
-        this.underlay = underlay;
+        this.cacheStale = !placeholderInDisplayMemory(overPrevious);
         this.activeTiles = active == null ? List::of : active;
         if (!sameSize) {
             inspected = null;
@@ -174,11 +180,6 @@ final class ImageView extends JComponent {
         if (listener != null) {
             listener.zoomChanged();
         }
-    }
-
-    void clearUnderlay() {
-        underlay = null;
-        repaint();
     }
 
     BufferedImage image() {
@@ -295,14 +296,37 @@ final class ImageView extends JComponent {
         return new Rectangle(x0, y0, x1 - x0, y1 - y0);
     }
 
-    /** Asks for a repaint of image rectangle (x, y, w, h) and the tile marks around it. */
-    void repaintImageArea(int x, int y, int w, int h) {
-        if (image == null) {
+    /**
+     * Shows the new pixels of image rectangle (x, y, w, h) and the tile marks around it. The
+     * pixels go to the display copy at once (a tile's worth), and a repaint of the area is
+     * queued: the repaints of one frame are merged, and cost little since the scaling happens in
+     * display memory. Without a display copy (a huge image) the area is painted at once, alone,
+     * so that only its own pixels are copied to the display.
+     */
+    void paintImageArea(int x, int y, int w, int h) {
+        if (image == null || !isShowing()) {
             return;
+        }
+        boolean cached = cache != null && !cacheStale;
+        if (cached) {
+            Graphics2D g = cache.createGraphics();
+            try {
+                g.drawImage(image.getSubimage(x, y, w, h), x, y, null);
+            } finally {
+                g.dispose();
+            }
         }
         Rectangle r = toScreen(x, y, w, h);
         r.grow(3, 3);
-        repaint(r);
+        Rectangle visible = r.intersection(new Rectangle(0, 0, getWidth(), getHeight()));
+        if (visible.isEmpty()) {
+            return;
+        }
+        if (cached) {
+            repaint(visible);
+        } else {
+            paintImmediately(visible);
+        }
     }
 
     @Override
@@ -315,18 +339,7 @@ final class ImageView extends JComponent {
                 paintEmpty(g);
                 return;
             }
-            Rectangle r = toScreen(0, 0, image.getWidth(), image.getHeight());
-            g.setPaint(checker);
-            g.fill(r);
-            double s = scale();
-            g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, s >= 1
-                    ? RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR : RenderingHints.VALUE_INTERPOLATION_BILINEAR);
-            if (underlay != null) {
-                g.drawImage(underlay, r.x, r.y, r.width, r.height, null);
-                g.setColor(new Color(0, 0, 0, 140));
-                g.fill(r);
-            }
-            g.drawImage(image, r.x, r.y, r.width, r.height, null);
+            drawVisiblePart(g);
             paintTileMarks(g);
             if (inspected != null) {
                 Rectangle p = toScreen(inspected.x, inspected.y, 1, 1);
@@ -339,6 +352,136 @@ final class ImageView extends JComponent {
             }
         } finally {
             g.dispose();
+        }
+    }
+
+    /**
+     * Draws the new image's placeholder into the display copy with display operations: the
+     * previous picture dimmed in place, or a checkerboard. Returns false if that cannot be done.
+     */
+    private boolean placeholderInDisplayMemory(boolean overPrevious) {
+        if (image == null || getGraphicsConfiguration() == null
+                || (long) image.getWidth() * image.getHeight() > MAX_CACHED_PIXELS) {
+            return false;
+        }
+        boolean reuse = overPrevious && cache != null && !cacheStale && cache.getWidth() == image.getWidth()
+                && cache.getHeight() == image.getHeight()
+                && cache.validate(getGraphicsConfiguration()) == VolatileImage.IMAGE_OK;
+        if (!reuse) {
+            if (cache != null) {
+                cache.flush();
+            }
+            cache = getGraphicsConfiguration().createCompatibleVolatileImage(image.getWidth(), image.getHeight(),
+                    Transparency.OPAQUE);
+        }
+        Graphics2D g = cache.createGraphics();
+        try {
+            if (reuse) {
+                int base = Rendering.DIM_BASE;
+                g.setColor(new Color(base >> 16 & 0xFF, base >> 8 & 0xFF, base & 0xFF,
+                        Math.round(255 * (100 - Rendering.DIM_PERCENT) / 100f)));
+            } else {
+                g.setPaint(checkerboard());
+            }
+            g.fillRect(0, 0, image.getWidth(), image.getHeight());
+        } finally {
+            g.dispose();
+        }
+        return !cache.contentsLost();
+    }
+
+    private static TexturePaint checkerboard() {
+        int n = Rendering.CHECKER_SIZE;
+        BufferedImage t = new BufferedImage(2 * n, 2 * n, BufferedImage.TYPE_INT_RGB);
+        for (int y = 0; y < 2 * n; y++) {
+            for (int x = 0; x < 2 * n; x++) {
+                t.setRGB(x, y, (x / n + y / n & 1) == 0 ? Rendering.CHECKER_DARK : Rendering.CHECKER_LIGHT);
+            }
+        }
+        return new TexturePaint(t, new Rectangle(0, 0, 2 * n, 2 * n));
+    }
+
+    /** Largest image kept in display memory (64 MB at 4 bytes a pixel). */
+    private static final long MAX_CACHED_PIXELS = 16L << 20;
+
+    /**
+     * Makes {@link #cache} a valid copy of the image, or returns false where display memory
+     * cannot hold one. Drawing a software image costs, on every paint, a copy of it to the
+     * display (the X server): for a large image, tens of milliseconds per repainted tile on the
+     * event thread. The cache is filled once, then gets each tile as it finishes
+     * ({@link #paintImageArea}), and the scaling happens in display memory.
+     */
+    private boolean validCache() {
+        if ((long) image.getWidth() * image.getHeight() > MAX_CACHED_PIXELS || getGraphicsConfiguration() == null) {
+            return false;
+        }
+        for (int attempt = 0; attempt < 2; attempt++) {
+            if (cache == null || cache.getWidth() != image.getWidth() || cache.getHeight() != image.getHeight()
+                    || cache.validate(getGraphicsConfiguration()) == VolatileImage.IMAGE_INCOMPATIBLE) {
+                if (cache != null) {
+                    cache.flush();
+                }
+                cache = getGraphicsConfiguration().createCompatibleVolatileImage(image.getWidth(), image.getHeight(),
+                        Transparency.OPAQUE);
+                cacheStale = true;
+            }
+            if (cacheStale || cache.validate(getGraphicsConfiguration()) == VolatileImage.IMAGE_RESTORED) {
+                Graphics2D g = cache.createGraphics();
+                try {
+                    g.drawImage(image, 0, 0, null);
+                } finally {
+                    g.dispose();
+                }
+                cacheStale = false;
+            }
+            if (!cache.contentsLost()) {
+                return true;
+            }
+            cacheStale = true;
+        }
+        return false;
+    }
+
+    /**
+     * Draws the part of the image that the clip needs. Every paint maps image to screen with the
+     * same transform, so partial paints join seamlessly.
+     */
+    private void drawVisiblePart(Graphics2D g) {
+        double s = scale();
+        Point2D.Double o = origin();
+        Rectangle clip = g.getClipBounds();
+        if (clip == null) {
+            clip = new Rectangle(0, 0, getWidth(), getHeight());
+        }
+        int margin = 2; // beyond the clip, so that smoothing reads true neighbours at its edges
+        int x0 = Math.max(0, (int) Math.floor((clip.x - o.x) / s) - margin);
+        int y0 = Math.max(0, (int) Math.floor((clip.y - o.y) / s) - margin);
+        int x1 = Math.min(image.getWidth(), (int) Math.ceil((clip.x + clip.width - o.x) / s) + margin);
+        int y1 = Math.min(image.getHeight(), (int) Math.ceil((clip.y + clip.height - o.y) / s) + margin);
+        if (x1 <= x0 || y1 <= y0) {
+            return;
+        }
+        Graphics2D gi = (Graphics2D) g.create();
+        try {
+            // Whole-number zooms show crisp pixels; other scales are smoothed.
+            boolean crisp = s >= 2 || s == Math.rint(s);
+            gi.setRenderingHint(RenderingHints.KEY_INTERPOLATION, crisp
+                    ? RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR : RenderingHints.VALUE_INTERPOLATION_BILINEAR);
+            gi.translate(o.x, o.y);
+            gi.scale(s, s);
+            gi.clipRect(x0, y0, x1 - x0, y1 - y0);
+            if (validCache()) {
+                gi.drawImage(cache, 0, 0, null);
+                if (cache.contentsLost()) {
+                    cacheStale = true;
+                    repaint();
+                }
+            } else {
+                // only the part needed: the whole image would be copied to the display each time
+                gi.drawImage(image.getSubimage(x0, y0, x1 - x0, y1 - y0), x0, y0, null);
+            }
+        } finally {
+            gi.dispose();
         }
     }
 
@@ -387,18 +530,5 @@ final class ImageView extends JComponent {
     private static Color background() {
         Color c = UIManager.getColor("raytracer.imageBackground");
         return c != null ? c : new Color(0x2B, 0x2D, 0x30);
-    }
-
-    private static TexturePaint checkerboard() {
-        int n = 8;
-        BufferedImage t = new BufferedImage(2 * n, 2 * n, BufferedImage.TYPE_INT_RGB);
-        Graphics2D g = t.createGraphics();
-        g.setColor(new Color(0x3C, 0x3F, 0x41));
-        g.fillRect(0, 0, 2 * n, 2 * n);
-        g.setColor(new Color(0x45, 0x48, 0x4A));
-        g.fillRect(0, 0, n, n);
-        g.fillRect(n, n, n, n);
-        g.dispose();
-        return new TexturePaint(t, new Rectangle(0, 0, 2 * n, 2 * n));
     }
 }

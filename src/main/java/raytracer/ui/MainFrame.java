@@ -80,7 +80,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     static final String APP_NAME = "Raytracer";
     static final String DEFAULT_SCENE_NAME = "default.scene";
     static final String DEFAULT_SCENE_RESOURCE = "/raytracer/ui/default.scene";
-    private static final int FRAME_MILLIS = 40;
+    /** Interval of the progressive display's updates (20 per second). */
+    private static final int FRAME_MILLIS = 50;
     private static final int STATUS_MILLIS = 100;
 
     private final Options options;
@@ -159,6 +160,11 @@ final class MainFrame extends JFrame implements RenderController.Events {
             @Override
             public void windowClosing(WindowEvent e) {
                 quit();
+            }
+
+            @Override
+            public void windowOpened(WindowEvent e) {
+                view.requestFocusInWindow();
             }
         });
 
@@ -601,7 +607,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     /** Renders the editor's text with the current settings (cancelling any render in progress). */
     void render() {
         Path base = file != null ? file.toAbsolutePath().getParent() : Path.of("").toAbsolutePath();
-        latestRequest = controller.submit(new RenderController.Request(editor.text(), errorFileName, base, settings));
+        latestRequest = controller.submit(new RenderController.Request(editor.text(), errorFileName, base, settings,
+                shown != null && shown.finished() ? shown.image : null));
         cancelAction.setEnabled(true);
         if (shown == null || shown.finished()) {
             status.progress.setIndeterminate(true);
@@ -658,9 +665,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
         problems.show(List.of());
         bottomTabs.setTitleAt(0, "Problems");
         editor.showErrors(List.of());
-        BufferedImageHolder under = underlayFor(r);
         shown = r;
-        view.show(r.image, under.image, r::activeTiles);
+        view.show(r.image, r::activeTiles, r.overPrevious);
         if (inspected != null && (inspected.x >= r.image.getWidth() || inspected.y >= r.image.getHeight())) {
             inspected = null;
             view.setInspected(null);
@@ -676,19 +682,6 @@ final class MainFrame extends JFrame implements RenderController.Events {
         frame();
     }
 
-    private record BufferedImageHolder(java.awt.image.BufferedImage image) {
-    }
-
-    /** The previous image, when it has the new render's size: shown dimmed until the new one covers it. */
-    private BufferedImageHolder underlayFor(Rendering next) {
-        Rendering prev = shown;
-        if (prev != null && prev.image.getWidth() == next.image.getWidth()
-                && prev.image.getHeight() == next.image.getHeight() && prev.finished()) {
-            return new BufferedImageHolder(prev.image);
-        }
-        return new BufferedImageHolder(null);
-    }
-
     @Override
     public void renderFinished(Rendering r) {
         if (r != shown) {
@@ -696,7 +689,6 @@ final class MainFrame extends JFrame implements RenderController.Events {
         }
         frame();
         frameTimer.stop();
-        view.clearUnderlay();
         RenderStats s = r.stats();
         cancelAction.setEnabled(controller.busy());
         switch (s.outcome()) {
@@ -735,7 +727,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
             return;
         }
         for (Tile t : r.drainChanged()) {
-            view.repaintImageArea(t.x(), t.y(), t.width(), t.height());
+            view.paintImageArea(t.x(), t.y(), t.width(), t.height());
         }
         long now = System.nanoTime();
         if (r.finished() || now - lastStatusNanos < STATUS_MILLIS * 1_000_000L) {

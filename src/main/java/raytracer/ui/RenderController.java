@@ -29,8 +29,13 @@ final class RenderController {
         Scene compile(String source, String fileName, Path baseDir) throws SceneException;
     }
 
-    /** What to render. */
-    record Request(String source, String fileName, Path baseDir, WindowSettings settings) {
+    /**
+     * What to render.
+     *
+     * @param shown the image on screen now, shown dimmed under the new render's first tiles
+     */
+    record Request(String source, String fileName, Path baseDir, WindowSettings settings,
+                   java.awt.image.BufferedImage shown) {
     }
 
     /** Outcomes, delivered on the event thread with the request's number. */
@@ -159,7 +164,8 @@ final class RenderController {
             return;
         }
         int threads = request.settings().threads();
-        Rendering rendering = new Rendering(s, scene.settings(), prepared, threads, events::renderFinished);
+        Rendering rendering = new Rendering(s, scene.settings(), prepared, threads, request.shown(),
+                events::renderFinished);
         synchronized (lock) {
             if (id != generation) {
                 return;

@@ -25,7 +25,8 @@ import raytracer.scene.Scene;
  * as they finish, the tiles in progress, and its outcome. Render workers call the
  * {@link TileListener} methods: they copy a finished tile's pixels into the image (disjoint
  * regions, so workers never write the same pixels) and queue the tile for repainting; the event
- * thread drains that queue on a timer ({@link #drainChanged}). Nothing here blocks. Thread-safe.
+ * thread drains that queue on a timer ({@link #drainChanged}), the queue handing the pixels over
+ * safely. Nothing here blocks. Thread-safe.
  */
 final class Rendering implements TileListener {
 
@@ -35,8 +36,15 @@ final class Rendering implements TileListener {
     final RenderSettings written;
     final PreparedScene prepared;
     final int threads;
-    /** ARGB; alpha 0 where no tile has finished yet. */
+    /**
+     * What the window shows (opaque RGB, fast to draw): the finished tiles' pixels, and where no
+     * tile has finished yet a placeholder (the previous image dimmed, or a checkerboard).
+     */
     final BufferedImage image;
+    /** Whether the placeholder is the previous image dimmed (else a checkerboard). */
+    final boolean overPrevious;
+    /** 1 where a tile has finished; written by workers before the tile is queued. */
+    private final byte[] done;
 
     private final Set<Tile> active = ConcurrentHashMap.newKeySet();
     private final ConcurrentLinkedQueue<Tile> changed = new ConcurrentLinkedQueue<>();
@@ -47,16 +55,56 @@ final class Rendering implements TileListener {
     private volatile RenderJob job;
     private volatile RenderStats stats;
 
-    /** @param onFinished called on the event thread when the render has ended, however */
-    Rendering(Scene scene, RenderSettings written, PreparedScene prepared, int threads,
+    /**
+     * @param previous   the image shown before, drawn dimmed where this render has not drawn yet
+     *                   when it has the same size (or null)
+     * @param onFinished called on the event thread when the render has ended, however
+     */
+    Rendering(Scene scene, RenderSettings written, PreparedScene prepared, int threads, BufferedImage previous,
               Consumer<Rendering> onFinished) {
         this.scene = scene;
         this.written = written;
         this.prepared = prepared;
         this.threads = threads;
         this.onFinished = onFinished;
-        this.image = new BufferedImage(scene.settings().width(), scene.settings().height(),
-                BufferedImage.TYPE_INT_ARGB);
+        int w = scene.settings().width(), h = scene.settings().height();
+        this.overPrevious = previous != null && previous.getWidth() == w && previous.getHeight() == h;
+        this.image = placeholder(w, h, previous);
+        this.done = new byte[w * h];
+    }
+
+    /** Colours of the checkerboard of pixels not rendered yet, and its square's size. */
+    static final int CHECKER_DARK = 0x3C3F41, CHECKER_LIGHT = 0x45484A, CHECKER_SIZE = 8;
+    /** The previous image is shown at this share of its brightness, over this colour. */
+    static final int DIM_PERCENT = 40, DIM_BASE = 0x212325;
+
+    /** A dimmed copy of {@code previous} if it has the size, else a checkerboard. */
+    static BufferedImage placeholder(int w, int h, BufferedImage previous) {
+        BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        int[] row = new int[w];
+        if (previous != null && previous.getWidth() == w && previous.getHeight() == h) {
+            for (int y = 0; y < h; y++) {
+                previous.getRGB(0, y, w, 1, row, 0, w);
+                for (int x = 0; x < w; x++) {
+                    int c = row[x];
+                    row[x] = dim(c >> 16 & 0xFF, DIM_BASE >> 16 & 0xFF) << 16 | dim(c >> 8 & 0xFF, DIM_BASE >> 8 & 0xFF) << 8
+                            | dim(c & 0xFF, DIM_BASE & 0xFF);
+                }
+                image.getRaster().setDataElements(0, y, w, 1, row);
+            }
+        } else {
+            for (int y = 0; y < h; y++) {
+                for (int x = 0; x < w; x++) {
+                    row[x] = (x / CHECKER_SIZE + y / CHECKER_SIZE & 1) == 0 ? CHECKER_DARK : CHECKER_LIGHT;
+                }
+                image.getRaster().setDataElements(0, y, w, 1, row);
+            }
+        }
+        return image;
+    }
+
+    private static int dim(int channel, int base) {
+        return (channel * DIM_PERCENT + base * (100 - DIM_PERCENT) + 50) / 100;
     }
 
     void attach(RenderJob job) {
@@ -98,7 +146,7 @@ final class Rendering implements TileListener {
 
     /** Whether pixel (x, y) belongs to a finished tile. */
     boolean rendered(int x, int y) {
-        return (image.getRGB(x, y) >>> 24) != 0;
+        return done[y * image.getWidth() + x] != 0;
     }
 
     /** A snapshot of the tiles being rendered. */
@@ -130,14 +178,16 @@ final class Rendering implements TileListener {
     @Override
     public void tileFinished(Tile tile, Framebuffer fb) {
         int w = tile.width(), h = tile.height();
-        int[] argb = new int[w * h];
+        int[] rgb = new int[w * h];
+        int width = image.getWidth();
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
-                argb[y * w + x] = 0xFF000000 | fb.rgb8(tile.x() + x, tile.y() + y);
+                rgb[y * w + x] = fb.rgb8(tile.x() + x, tile.y() + y);
+                done[(tile.y() + y) * width + tile.x() + x] = 1;
             }
         }
         WritableRaster raster = image.getRaster();
-        raster.setDataElements(tile.x(), tile.y(), w, h, argb);
+        raster.setDataElements(tile.x(), tile.y(), w, h, rgb);
         tilesDone.incrementAndGet();
         active.remove(tile);
         changed.add(tile);

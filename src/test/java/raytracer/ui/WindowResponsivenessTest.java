@@ -1,0 +1,108 @@
+package raytracer.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
+import javax.swing.SwingUtilities;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The event thread never waits on rendering: while a large image renders on every core, events
+ * posted to the event queue are handled within 100 ms.
+ *
+ * <p>On a machine shared with other work, the operating system alone can keep any thread off
+ * the processor for a while, whatever the window does. A control thread, which only sleeps 5 ms
+ * at a time, measures that: how late it wakes up is the machine's doing. An event's wait counts
+ * against the window only beyond the control thread's lateness over the same interval. A window
+ * that blocked its event thread on the render (an {@code await()}, a lock held by workers)
+ * would fail by seconds, since the control thread would keep waking on time.
+ */
+class WindowResponsivenessTest extends WindowTestSupport {
+
+    private static final long LIMIT_NANOS = TimeUnit.MILLISECONDS.toNanos(100);
+    private static final long CONTROL_SLEEP_NANOS = TimeUnit.MILLISECONDS.toNanos(5);
+
+    /** One wake-up of the control thread: it slept from {@code start} and woke {@code late} ns late. */
+    private record Wake(long start, long end, long late) {
+    }
+
+    /** One event: posted at {@code posted}, run at {@code handled}. */
+    private record Event(long posted, long handled) {
+        long delay() {
+            return handled - posted;
+        }
+    }
+
+    @Test
+    void eventsAreHandledWithin100MillisecondsDuringALargeRender() throws Exception {
+        Rendering before = edt(frame::shown);
+        open(scene("heavy.scene", HEAVY));
+        await("the render to be under way", () -> edt(() -> {
+            Rendering r = frame.shown();
+            return r != null && r != before && r.tilesDone() >= 1;
+        }), RENDER_TIMEOUT);
+        Rendering r = edt(frame::shown);
+
+        List<Wake> wakes = java.util.Collections.synchronizedList(new ArrayList<>());
+        Thread control = new Thread(() -> {
+            while (!Thread.currentThread().isInterrupted()) {
+                long t0 = System.nanoTime();
+                try {
+                    TimeUnit.NANOSECONDS.sleep(CONTROL_SLEEP_NANOS);
+                } catch (InterruptedException e) {
+                    return;
+                }
+                long t1 = System.nanoTime();
+                wakes.add(new Wake(t0, t1, Math.max(0, t1 - t0 - CONTROL_SLEEP_NANOS)));
+            }
+        }, "control");
+        control.start();
+
+        List<Event> events = new ArrayList<>();
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(3);
+        try {
+            while (System.nanoTime() < end && !r.finished()) {
+                AtomicLong handled = new AtomicLong();
+                CountDownLatch latch = new CountDownLatch(1);
+                long posted = System.nanoTime();
+                SwingUtilities.invokeLater(() -> {
+                    handled.set(System.nanoTime());
+                    latch.countDown();
+                });
+                assertThat(latch.await(10, TimeUnit.SECONDS)).as("event handled").isTrue();
+                events.add(new Event(posted, handled.get()));
+                Thread.sleep(20);
+            }
+        } finally {
+            control.interrupt();
+            control.join();
+        }
+        boolean stillRendering = !r.finished();
+        run(() -> frame.cancelAction.actionPerformed(null));
+        await("the render to stop", r::finished, RENDER_TIMEOUT);
+
+        assertThat(stillRendering).as("the render lasted the whole measurement").isTrue();
+        assertThat(events).hasSizeGreaterThan(50);
+        long worst = 0, worstRaw = 0;
+        for (Event e : events) {
+            long machine = 0;
+            synchronized (wakes) {
+                for (Wake w : wakes) {
+                    if (w.end >= e.posted && w.start <= e.handled) {
+                        machine = Math.max(machine, w.late);
+                    }
+                }
+            }
+            worst = Math.max(worst, e.delay() - machine);
+            worstRaw = Math.max(worstRaw, e.delay());
+        }
+        assertThat(TimeUnit.NANOSECONDS.toMillis(worst))
+                .as("longest wait of an event beyond the machine's own delays, in ms, over %d events"
+                        + " (longest raw wait %d ms)", events.size(), TimeUnit.NANOSECONDS.toMillis(worstRaw))
+                .isLessThan(TimeUnit.NANOSECONDS.toMillis(LIMIT_NANOS));
+    }
+}

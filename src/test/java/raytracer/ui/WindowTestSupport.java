@@ -1,0 +1,179 @@
+package raytracer.ui;
+
+import static org.junit.jupiter.api.Assumptions.assumeFalse;
+
+import java.awt.GraphicsEnvironment;
+import java.awt.Point;
+import java.awt.Rectangle;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.UUID;
+import java.util.concurrent.Callable;
+import java.util.function.BooleanSupplier;
+import java.util.prefs.BackingStoreException;
+import java.util.prefs.Preferences;
+import org.assertj.swing.core.BasicRobot;
+import org.assertj.swing.core.Robot;
+import org.assertj.swing.edt.GuiActionRunner;
+import org.assertj.swing.fixture.FrameFixture;
+import org.assertj.swing.timing.Condition;
+import org.assertj.swing.timing.Pause;
+import org.assertj.swing.timing.Timeout;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.io.TempDir;
+import raytracer.lang.SceneParser;
+
+/**
+ * Opens a window for each test, with preferences of its own (removed afterwards) so that the
+ * user's are never touched, and skips the test where there is no display.
+ */
+abstract class WindowTestSupport {
+
+    static final Timeout RENDER_TIMEOUT = Timeout.timeout(30_000);
+
+    /** A small scene: one orange sphere seen head-on, lit from the camera's side. */
+    static final String HEAD_ON = """
+            image  { width 63  height 47 }
+            camera { distance 5  fov 60 }
+            render { depth 5 }
+            ambient 0.2
+            light directional { direction <0, 0, 1>  intensity 1 }
+            material orange { color rgb(1, 0.5, 0.25)  kd 0.5  ks 0.5  n 10 }
+            sphere { center <0, 0, 0>  radius 1  material orange }
+            """;
+
+    /** A scene that takes seconds to render: large, supersampled, with reflections. */
+    static final String HEAVY = """
+            image  { width 1600  height 1200 }
+            camera { distance 6  fov 55 }
+            render { depth 5  samples 4 }
+            ambient 0.15
+            light directional { direction <-1, 1.6, 1.2>  intensity rgb(0.85, 0.8, 0.7) }
+            light directional { direction <1.5, 0.8, 0.4>  intensity rgb(0.15, 0.2, 0.35) }
+            material chrome { color rgb(0.92, 0.92, 0.95)  kd 0.1  ks 0.85  n 300 }
+            material floor  { color rgb(0.75, 0.75, 0.72)  kd 0.75  ks 0.25  n 20 }
+            plane  { point <0, -1, 0>  normal <0, 1, 0>  material floor }
+            sphere { center <0, 0.2, -2>  radius 1.2  material chrome }
+            sphere { center <-2, -0.4, -0.5>  radius 0.6  material chrome }
+            sphere { center <2, -0.4, -0.5>  radius 0.6  material chrome }
+            sphere { center <0.9, -0.7, 0.9>  radius 0.3  material chrome }
+            sphere { center <-0.9, -0.7, 1.1>  radius 0.3  material chrome }
+            """;
+
+    @TempDir
+    Path dir;
+
+    Robot robot;
+    FrameFixture window;
+    MainFrame frame;
+    Preferences prefs;
+
+    @BeforeEach
+    void openWindow() {
+        assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
+        prefs = Preferences.userRoot().node("raytracer-tests/" + UUID.randomUUID());
+        robot = BasicRobot.robotWithNewAwtHierarchy();
+        robot.settings().delayBetweenEvents(10);
+        frame = GuiActionRunner.execute(() -> {
+            RaytracerWindow.installLookAndFeel();
+            MainFrame f = new MainFrame(new MainFrame.Options(prefs, SceneParser::parse));
+            f.setBounds(20, 20, 1100, 720);
+            f.setVisible(true);
+            return f;
+        });
+        window = new FrameFixture(robot, frame);
+        robot.waitForIdle();
+    }
+
+    @AfterEach
+    void closeWindow() throws BackingStoreException {
+        if (window != null) {
+            GuiActionRunner.execute(() -> frame.close());
+            window.cleanUp();
+        }
+        if (prefs != null) {
+            prefs.removeNode();
+        }
+    }
+
+    Path scene(String name, String text) throws IOException {
+        Path p = dir.resolve(name);
+        Files.writeString(p, text, StandardCharsets.UTF_8);
+        return p;
+    }
+
+    void open(Path p) {
+        GuiActionRunner.execute(() -> frame.openFile(p));
+    }
+
+    static <T> T edt(Callable<T> c) {
+        return GuiActionRunner.execute(c);
+    }
+
+    /**
+     * Gives the keyboard focus to the image view. Without a window manager a frame is activated
+     * only by a click, so the status bar (where a click does nothing) is clicked first.
+     */
+    void focusView() {
+        if (!edt(() -> frame.view().isFocusOwner())) {
+            robot.click(frame.status());
+            run(() -> frame.view().requestFocusInWindow());
+            await("the view to have the focus", () -> edt(() -> frame.view().isFocusOwner()), RENDER_TIMEOUT);
+        }
+    }
+
+    /** Presses Ctrl (the menu shortcut key) + {@code key} in the window. */
+    void shortcut(int key) {
+        focusView();
+        robot.pressKey(java.awt.event.KeyEvent.VK_CONTROL);
+        try {
+            robot.pressAndReleaseKey(key);
+        } finally {
+            robot.releaseKey(java.awt.event.KeyEvent.VK_CONTROL);
+        }
+    }
+
+    /** Runs {@code r} on the event thread and waits for it. */
+    static void run(Runnable r) {
+        GuiActionRunner.execute(() -> {
+            r.run();
+            return null;
+        });
+    }
+
+    static void await(String what, BooleanSupplier done, Timeout timeout) {
+        Pause.pause(new Condition(what) {
+            @Override
+            public boolean test() {
+                return done.getAsBoolean();
+            }
+        }, timeout);
+    }
+
+    /** Waits for a render other than {@code previous} to be shown and to end; returns it. */
+    Rendering awaitRenderAfter(Rendering previous) {
+        await("a new render to finish", () -> edt(() -> {
+            Rendering r = frame.shown();
+            return r != null && r != previous && r.finished();
+        }), RENDER_TIMEOUT);
+        return edt(frame::shown);
+    }
+
+    /** Opens {@code p} and waits for its render to end. */
+    Rendering openAndRender(Path p) {
+        Rendering before = edt(frame::shown);
+        open(p);
+        return awaitRenderAfter(before);
+    }
+
+    /** The screen point (relative to the image view) at the centre of image pixel (x, y). */
+    Point pointOf(int x, int y) {
+        return edt(() -> {
+            Rectangle r = frame.view().toScreen(x, y, 1, 1);
+            return new Point(r.x + r.width / 2, r.y + r.height / 2);
+        });
+    }
+}
