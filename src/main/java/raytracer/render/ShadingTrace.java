@@ -33,6 +33,20 @@ public record ShadingTrace(List<Bounce> bounces, Rgb color) {
         NO_RESPONSE
     }
 
+    /** What follows a bounce. */
+    public enum End {
+        /** A reflected ray: the next bounce. */
+        REFLECTED,
+        /** No reflection: the path has made as many bounces as the depth allows. */
+        DEPTH_BOUND,
+        /** No reflection: {@code ks C} is black. */
+        NOT_REFLECTIVE,
+        /** No reflection: the path's weight fell below the contribution cutoff. */
+        CUTOFF,
+        /** The ray hit nothing. */
+        MISSED
+    }
+
     /**
      * One light's part at one hit point.
      *
@@ -68,11 +82,11 @@ public record ShadingTrace(List<Bounce> bounces, Rgb color) {
      * @param ambient   {@code kd I_a C}, or the background colour for a miss
      * @param lights    one term per light of non-zero intensity (empty for a miss)
      * @param local     what this hit adds before weighting: ambient plus the lights' contributions
-     * @param reflected whether a reflected ray follows (the next bounce)
+     * @param end       what follows: a reflected ray (the next bounce), or why the path ends here
      */
     public record Bounce(int level, Vec3 origin, Vec3 direction, Rgb weight, int object, String kind, double t,
                          Vec3 point, Vec3 normal, Material material, Rgb ambient, List<LightTerm> lights,
-                         Rgb local, boolean reflected) {
+                         Rgb local, End end) {
 
         public Bounce {
             lights = List.copyOf(lights);
@@ -80,6 +94,11 @@ public record ShadingTrace(List<Bounce> bounces, Rgb color) {
 
         public boolean missed() {
             return object < 0;
+        }
+
+        /** Whether a reflected ray follows (the next bounce). */
+        public boolean reflected() {
+            return end == End.REFLECTED;
         }
 
         /** What this bounce adds to the pixel: {@code weight * local}. */
@@ -144,7 +163,7 @@ public record ShadingTrace(List<Bounce> bounces, Rgb color) {
         void miss(double r, double g, double b) {
             Rgb bg = new Rgb(r, g, b);
             bounces.add(new Bounce(level, origin, direction, weight, -1, null, Double.POSITIVE_INFINITY, null, null,
-                    null, bg, List.of(), bg, false));
+                    null, bg, List.of(), bg, End.MISSED));
         }
 
         void hit(int object, double t, Vec3 point, Vec3 normal, Material material, double ar, double ag, double ab) {
@@ -176,9 +195,9 @@ public record ShadingTrace(List<Bounce> bounces, Rgb color) {
                     new Rgb(f * ir * c.r(), f * ig * c.g(), f * ib * c.b())));
         }
 
-        void endHit(double lr, double lg, double lb, boolean reflected) {
+        void endHit(double lr, double lg, double lb, End end) {
             bounces.add(new Bounce(level, origin, direction, weight, object, scene.kinds[object], t, point, normal,
-                    material, ambient, lights, new Rgb(lr, lg, lb), reflected));
+                    material, ambient, lights, new Rgb(lr, lg, lb), end));
         }
 
         ShadingTrace result(double r, double g, double b) {

@@ -7,6 +7,7 @@ import raytracer.render.Framebuffer;
 import raytracer.render.ShadingTrace;
 import raytracer.render.ShadingTrace.Bounce;
 import raytracer.render.ShadingTrace.LightTerm;
+import raytracer.scene.RenderSettings;
 import raytracer.shading.Material;
 
 /**
@@ -22,10 +23,10 @@ final class InspectorReport {
      * @param x       column
      * @param y       row
      * @param pixel   the pixel's value in the framebuffer, or null when not rendered yet
-     * @param samples samples per side of the render (the pixel averages samples x samples rays)
+     * @param sampling how the render sampled pixels
      * @param trace   the ray through the pixel's centre
      */
-    record Pixel(int x, int y, Rgb pixel, int samples, ShadingTrace trace) {
+    record Pixel(int x, int y, Rgb pixel, RenderSettings sampling, ShadingTrace trace) {
     }
 
     private InspectorReport() {
@@ -39,9 +40,13 @@ final class InspectorReport {
         h.append("<table cellspacing='0' cellpadding='2'>");
         row(h, "value", swatch(shown) + " " + rgb(shown));
         row(h, "8-bit", byte8(shown));
-        if (p.samples > 1) {
-            row(h, "samples", p.samples + " &times; " + p.samples
-                    + " rays averaged; below, the ray through the pixel's centre, which gives "
+        RenderSettings rs = p.sampling;
+        if (rs.samples() > 1 || rs.adaptive()) {
+            String n = rs.samples() + " &times; " + rs.samples();
+            if (rs.adaptive()) {
+                n += " to " + rs.maxSamples() + " &times; " + rs.maxSamples() + " (adaptive)";
+            }
+            row(h, "samples", n + " rays averaged; below, the ray through the pixel's centre, which gives "
                     + rgb(p.trace.color()));
         } else if (p.pixel == null) {
             row(h, "", "<i>not rendered yet: the terms below are computed now</i>");
@@ -107,9 +112,12 @@ final class InspectorReport {
         }
         row(h, "local", swatch(b.local()) + " " + rgb(b.local()) + " &nbsp;<span class='dim'>ambient + lights</span>");
         weight(h, b);
-        if (!b.reflected()) {
-            row(h, "reflection", b.material().reflects() ? "none: the recursion bound is reached"
-                    : "none: ks C is black");
+        switch (b.end()) {
+            case DEPTH_BOUND -> row(h, "reflection", "none: the path has made all the bounces the depth allows");
+            case NOT_REFLECTIVE -> row(h, "reflection", "none: ks C is black");
+            case CUTOFF -> row(h, "reflection", "none: its weight is below the contribution cutoff");
+            default -> {
+            }
         }
         h.append("</table>");
     }

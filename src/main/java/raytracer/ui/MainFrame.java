@@ -862,7 +862,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
             ShadingTrace trace = new Tracer(r.prepared).explain(camera.through(x + 0.5, y + 0.5));
             Framebuffer fb = r.framebuffer();
             Rgb value = fb != null && r.rendered(x, y) ? new Rgb(fb.get(x, y, 0), fb.get(x, y, 1), fb.get(x, y, 2)) : null;
-            return new InspectorReport.Pixel(x, y, value, scene.settings().samples(), trace);
+            return new InspectorReport.Pixel(x, y, value, scene.settings(), trace);
         }, inspectorThread).thenAccept(p -> SwingUtilities.invokeLater(() -> {
             if (shown == r && inspected != null && inspected.x == x && inspected.y == y) {
                 inspector.show(p);

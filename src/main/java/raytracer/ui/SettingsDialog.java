@@ -10,7 +10,7 @@ import java.awt.event.KeyEvent;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.Optional;
-import java.util.OptionalInt;
+import java.util.OptionalDouble;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JCheckBox;
@@ -49,18 +49,23 @@ final class SettingsDialog extends JDialog {
         c.anchor = GridBagConstraints.WEST;
         int row = 0;
         for (Setting s : Setting.SCENE_SETTINGS) {
-            int sceneValue = s.sceneValue().applyAsInt(scene);
-            OptionalInt o = current.override(s);
-            JSpinner sp = new JSpinner(new SpinnerNumberModel(o.orElse(sceneValue), s.min(), s.max(), 1));
+            double sceneValue = s.sceneValue().applyAsDouble(scene);
+            OptionalDouble o = current.override(s);
+            JSpinner sp = new JSpinner(s.integer()
+                    ? new SpinnerNumberModel((int) Math.round(o.orElse(sceneValue)), (int) s.min(), (int) s.max(), 1)
+                    : new SpinnerNumberModel(o.orElse(sceneValue), s.min(), s.max(), s.step()));
+            if (!s.integer()) {
+                sp.setEditor(new JSpinner.NumberEditor(sp, "0.0" + "#".repeat(Math.max(0, s.decimals() - 1))));
+            }
             sp.setName("setting." + s.key());
             sp.setToolTipText(s.help());
-            JCheckBox cb = new JCheckBox("Scene's value (" + sceneValue + ")", o.isEmpty());
+            JCheckBox cb = new JCheckBox("Scene's value (" + s.format(sceneValue) + ")", o.isEmpty());
             cb.setName("setting." + s.key() + ".fromScene");
             sp.setEnabled(o.isPresent());
             cb.addActionListener(e -> {
                 sp.setEnabled(!cb.isSelected());
                 if (cb.isSelected()) {
-                    sp.setValue(sceneValue);
+                    sp.setValue(s.integer() ? (Object) (int) Math.round(sceneValue) : (Object) sceneValue);
                 }
             });
             spinners.put(s, sp);
@@ -130,8 +135,8 @@ final class SettingsDialog extends JDialog {
     private WindowSettings read() {
         WindowSettings w = new WindowSettings(Map.of(), perCore.isSelected() ? 0 : (Integer) threads.getValue());
         for (Setting s : Setting.SCENE_SETTINGS) {
-            w = w.with(s, fromScene.get(s).isSelected() ? OptionalInt.empty()
-                    : OptionalInt.of((Integer) spinners.get(s).getValue()));
+            w = w.with(s, fromScene.get(s).isSelected() ? OptionalDouble.empty()
+                    : OptionalDouble.of(((Number) spinners.get(s).getValue()).doubleValue()));
         }
         return w;
     }

@@ -2,7 +2,7 @@ package raytracer.ui;
 
 import java.util.LinkedHashMap;
 import java.util.Map;
-import java.util.OptionalInt;
+import java.util.OptionalDouble;
 import java.util.prefs.Preferences;
 import raytracer.render.Renderer;
 import raytracer.scene.RenderSettings;
@@ -16,21 +16,22 @@ final class WindowSettings {
 
     static final WindowSettings DEFAULT = new WindowSettings(Map.of(), 0);
 
-    private static final String THREADS_KEY = "threads";
-    private static final int MAX_THREADS = 256;
+    static final String THREADS_KEY = "threads";
+    static final int MAX_THREADS = 256;
 
-    private final Map<Setting, Integer> overrides;
+    private final Map<Setting, Double> overrides;
     private final int threads;
 
-    WindowSettings(Map<Setting, Integer> overrides, int threads) {
-        Map<Setting, Integer> copy = new LinkedHashMap<>();
+    WindowSettings(Map<Setting, Double> overrides, int threads) {
+        Map<Setting, Double> copy = new LinkedHashMap<>();
         for (Setting s : Setting.SCENE_SETTINGS) {
-            Integer v = overrides.get(s);
+            Double v = overrides.get(s);
             if (v != null) {
-                if (v < s.min() || v > s.max()) {
-                    throw new IllegalArgumentException(s.label() + " must lie in [" + s.min() + ", " + s.max() + "]: " + v);
+                if (!(v >= s.min() && v <= s.max())) {
+                    throw new IllegalArgumentException(s.label() + " must lie in [" + s.format(s.min()) + ", "
+                            + s.format(s.max()) + "]: " + v);
                 }
-                copy.put(s, v);
+                copy.put(s, s.integer() ? Math.rint(v) : v);
             }
         }
         if (threads < 0 || threads > MAX_THREADS) {
@@ -41,19 +42,23 @@ final class WindowSettings {
     }
 
     /** The override of {@code s}, or empty when the scene's value is used. */
-    OptionalInt override(Setting s) {
-        Integer v = overrides.get(s);
-        return v == null ? OptionalInt.empty() : OptionalInt.of(v);
+    OptionalDouble override(Setting s) {
+        Double v = overrides.get(s);
+        return v == null ? OptionalDouble.empty() : OptionalDouble.of(v);
     }
 
-    WindowSettings with(Setting s, OptionalInt value) {
-        Map<Setting, Integer> m = new LinkedHashMap<>(overrides);
+    WindowSettings with(Setting s, OptionalDouble value) {
+        Map<Setting, Double> m = new LinkedHashMap<>(overrides);
         if (value.isPresent()) {
-            m.put(s, value.getAsInt());
+            m.put(s, value.getAsDouble());
         } else {
             m.remove(s);
         }
         return new WindowSettings(m, threads);
+    }
+
+    WindowSettings with(Setting s, double value) {
+        return with(s, OptionalDouble.of(value));
     }
 
     /** Threads as set: 0 means one per core. */
@@ -70,20 +75,36 @@ final class WindowSettings {
         return threads > 0 ? threads : Renderer.defaultThreads();
     }
 
-    /** The scene's settings with the overrides applied. */
+    private double value(Setting s, RenderSettings scene) {
+        Double v = overrides.get(s);
+        return v != null ? v : s.sceneValue().applyAsDouble(scene);
+    }
+
+    private int intValue(Setting s, RenderSettings scene) {
+        return (int) Math.round(value(s, scene));
+    }
+
+    /**
+     * The scene's settings with the overrides applied, all at once (the sampling settings are
+     * checked together).
+     *
+     * @throws IllegalArgumentException if the combination is not valid
+     */
     RenderSettings applyTo(RenderSettings scene) {
-        RenderSettings r = scene;
-        for (Map.Entry<Setting, Integer> e : overrides.entrySet()) {
-            r = e.getKey().apply().apply(r, e.getValue());
+        if (overrides.isEmpty()) {
+            return scene;
         }
-        return r;
+        return scene.withSize(intValue(Setting.WIDTH, scene), intValue(Setting.HEIGHT, scene))
+                .withDepth(intValue(Setting.DEPTH, scene))
+                .withSampling(intValue(Setting.SAMPLES, scene), value(Setting.ADAPTIVE, scene),
+                        intValue(Setting.MAX_SAMPLES, scene));
     }
 
     /** Reads the settings; a missing or invalid entry counts as unset. */
     static WindowSettings load(Preferences node) {
-        Map<Setting, Integer> m = new LinkedHashMap<>();
+        Map<Setting, Double> m = new LinkedHashMap<>();
         for (Setting s : Setting.SCENE_SETTINGS) {
-            int v = node.getInt(s.key(), Integer.MIN_VALUE);
+            double v = node.getDouble(s.key(), Double.NaN);
             if (v >= s.min() && v <= s.max()) {
                 m.put(s, v);
             }
@@ -94,11 +115,11 @@ final class WindowSettings {
 
     void save(Preferences node) {
         for (Setting s : Setting.SCENE_SETTINGS) {
-            Integer v = overrides.get(s);
+            Double v = overrides.get(s);
             if (v == null) {
                 node.remove(s.key());
             } else {
-                node.putInt(s.key(), v);
+                node.putDouble(s.key(), v);
             }
         }
         node.putInt(THREADS_KEY, threads);

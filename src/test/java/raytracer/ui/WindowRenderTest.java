@@ -90,8 +90,8 @@ class WindowRenderTest extends WindowTestSupport {
         Rendering first = openAndRender(scene("head-on.scene", HEAD_ON));
         assertThat(first.image.getWidth()).isEqualTo(63);
 
-        run(() -> frame.applySettings(frame.settings().with(Setting.WIDTH, java.util.OptionalInt.of(40))
-                .with(Setting.HEIGHT, java.util.OptionalInt.of(30)).withThreads(1)));
+        run(() -> frame.applySettings(frame.settings().with(Setting.WIDTH, 40)
+                .with(Setting.HEIGHT, 30).withThreads(1)));
         Rendering second = awaitRenderAfter(first);
         assertThat(second.image.getWidth()).isEqualTo(40);
         assertThat(second.image.getHeight()).isEqualTo(30);
