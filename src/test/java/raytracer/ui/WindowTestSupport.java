@@ -118,11 +118,20 @@ abstract class WindowTestSupport {
      * only by a click, so the status bar (where a click does nothing) is clicked first.
      */
     void focusView() {
-        if (!edt(() -> frame.view().isFocusOwner())) {
+        for (int attempt = 0; attempt < 10; attempt++) {
+            robot.waitForIdle();
+            if (edt(() -> frame.view().isFocusOwner())) {
+                // a dialog that just closed may still be handing the focus back: check it stays
+                Pause.pause(150);
+                robot.waitForIdle();
+                if (edt(() -> frame.view().isFocusOwner())) {
+                    return;
+                }
+            }
             robot.click(frame.status());
             run(() -> frame.view().requestFocusInWindow());
-            await("the view to have the focus", () -> edt(() -> frame.view().isFocusOwner()), RENDER_TIMEOUT);
         }
+        throw new AssertionError("the image view did not get the keyboard focus");
     }
 
     /** Presses Ctrl (the menu shortcut key) + {@code key} in the window. */
