@@ -307,7 +307,8 @@ final class ImageView extends JComponent {
         if (image == null || !isShowing()) {
             return;
         }
-        boolean cached = cache != null && !cacheStale;
+        boolean cached = cache != null && !cacheStale
+                && cache.validate(getGraphicsConfiguration()) == VolatileImage.IMAGE_OK;
         if (cached) {
             Graphics2D g = cache.createGraphics();
             try {
@@ -315,6 +316,10 @@ final class ImageView extends JComponent {
             } finally {
                 g.dispose();
             }
+            cached = !cache.contentsLost();
+        }
+        if (!cached && cache != null) {
+            cacheStale = true; // filled again as a whole at the next paint
         }
         Rectangle r = toScreen(x, y, w, h);
         r.grow(3, 3);
@@ -416,16 +421,19 @@ final class ImageView extends JComponent {
             return false;
         }
         for (int attempt = 0; attempt < 2; attempt++) {
-            if (cache == null || cache.getWidth() != image.getWidth() || cache.getHeight() != image.getHeight()
-                    || cache.validate(getGraphicsConfiguration()) == VolatileImage.IMAGE_INCOMPATIBLE) {
+            int state = cache == null ? VolatileImage.IMAGE_INCOMPATIBLE : cache.validate(getGraphicsConfiguration());
+            if (state == VolatileImage.IMAGE_INCOMPATIBLE || cache.getWidth() != image.getWidth()
+                    || cache.getHeight() != image.getHeight()) {
                 if (cache != null) {
                     cache.flush();
                 }
                 cache = getGraphicsConfiguration().createCompatibleVolatileImage(image.getWidth(), image.getHeight(),
                         Transparency.OPAQUE);
                 cacheStale = true;
+            } else if (state == VolatileImage.IMAGE_RESTORED) {
+                cacheStale = true; // display memory was lost: its contents are undefined
             }
-            if (cacheStale || cache.validate(getGraphicsConfiguration()) == VolatileImage.IMAGE_RESTORED) {
+            if (cacheStale) {
                 Graphics2D g = cache.createGraphics();
                 try {
                     g.drawImage(image, 0, 0, null);

@@ -200,7 +200,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         JPanel viewPanel = new JPanel(new BorderLayout());
         viewPanel.add(view, BorderLayout.CENTER);
         mainSplit = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, viewPanel, sideSplit);
-        mainSplit.setResizeWeight(0.6);
+        mainSplit.setResizeWeight(0.55);
         mainSplit.setBorder(null);
         mainSplit.setContinuousLayout(true);
 
@@ -398,7 +398,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         sideSplit.setVisible(visible);
         mainSplit.setDividerSize(visible ? UIManager.getInt("SplitPane.dividerSize") : 0);
         if (visible) {
-            mainSplit.setDividerLocation(prefs.getDouble("split.main", 0.6));
+            mainSplit.setDividerLocation(prefs.getDouble("split.main", 0.55));
         }
         mainSplit.revalidate();
     }
@@ -831,6 +831,16 @@ final class MainFrame extends JFrame implements RenderController.Events {
         return dot > 0 ? n.substring(0, dot) : n;
     }
 
+    /** Puts the divider between the editor and the tabs below it at {@code f} of the height (for screenshots). */
+    void setEditorShare(double f) {
+        sideSplit.setDividerLocation(f);
+    }
+
+    /** Shows pixel (x, y) in the status bar as when the pointer is over it (for screenshots). */
+    void showPixelForTests(int x, int y) {
+        showPixel(x, y);
+    }
+
     private void showPixel(int x, int y) {
         Rendering r = shown;
         if (x < 0 || r == null) {
@@ -932,7 +942,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (prefs.getBoolean("window.maximized", false)) {
             setExtendedState(MAXIMIZED_BOTH);
         }
-        double main = prefs.getDouble("split.main", 0.6), side = prefs.getDouble("split.side", 0.62);
+        double main = prefs.getDouble("split.main", 0.55), side = prefs.getDouble("split.side", 0.6);
         SwingUtilities.invokeLater(() -> {
             mainSplit.setDividerLocation(clamp(main));
             sideSplit.setDividerLocation(clamp(side));

@@ -15,7 +15,9 @@ import javax.swing.text.Element;
 import org.fife.ui.rsyntaxtextarea.AbstractTokenMakerFactory;
 import org.fife.ui.rsyntaxtextarea.RSyntaxDocument;
 import org.fife.ui.rsyntaxtextarea.RSyntaxTextArea;
+import org.fife.ui.rsyntaxtextarea.SyntaxScheme;
 import org.fife.ui.rsyntaxtextarea.Theme;
+import org.fife.ui.rsyntaxtextarea.Token;
 import org.fife.ui.rsyntaxtextarea.TokenMakerFactory;
 import org.fife.ui.rsyntaxtextarea.folding.CurlyFoldParser;
 import org.fife.ui.rsyntaxtextarea.folding.FoldParserManager;
@@ -95,6 +97,16 @@ final class SceneEditor extends JPanel {
             // keep the built-in colours
         }
         area.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 13));
+        // fields in a colour of their own, so that a statement's keyword stands out from its fields
+        SyntaxScheme scheme = area.getSyntaxScheme();
+        Font plain = area.getFont();
+        scheme.getStyle(Token.DATA_TYPE).foreground = new Color(0x87, 0x10, 0x94);
+        scheme.getStyle(Token.DATA_TYPE).font = plain;
+        scheme.getStyle(Token.FUNCTION).foreground = new Color(0x00, 0x62, 0x7A);
+        scheme.getStyle(Token.FUNCTION).font = plain;
+        scheme.getStyle(Token.LITERAL_NUMBER_HEXADECIMAL).foreground =
+                scheme.getStyle(Token.LITERAL_NUMBER_FLOAT).foreground;
+        area.setSyntaxScheme(scheme);
     }
 
     RSyntaxTextArea textArea() {

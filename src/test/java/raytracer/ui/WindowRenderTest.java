@@ -44,11 +44,59 @@ class WindowRenderTest extends WindowTestSupport {
             }
         }
         assertThat(differing).as("pixels that differ from the renderer's image").isZero();
+
+        // and what reaches the screen, at 100 %, is those pixels too
+        run(() -> frame.view().actualSize());
+        robot.waitForIdle();
+        assertThat(screenPixelsDifferingFrom(expected)).as("screen pixels that differ from the renderer's image")
+                .isZero();
         assertThat(edt(() -> frame.status().message.getText()))
                 .startsWith("Rendered 64 × 48 in ")
                 .contains(String.format("%,d rays", r.stats().rays()))
                 .contains("rays/s");
         assertThat(edt(() -> frame.getTitle())).isEqualTo("mirrors.scene — Raytracer");
+    }
+
+    /** As the program starts: the scene is opened in the same event as the window is shown. */
+    @Test
+    void aRenderStartedAsTheWindowAppearsReachesTheScreenWhole() throws Exception {
+        Path p = scene("start.scene", HEAD_ON.replace("width 63  height 47", "width 200  height 150"));
+        run(() -> frame.close());
+        window.cleanUp();
+        robot = org.assertj.swing.core.BasicRobot.robotWithNewAwtHierarchy();
+        frame = edt(() -> {
+            MainFrame f = new MainFrame(new MainFrame.Options(prefs, raytracer.lang.SceneParser::parse));
+            f.setBounds(20, 20, 1100, 720);
+            f.setVisible(true);
+            f.openFile(p);
+            return f;
+        });
+        window = new org.assertj.swing.fixture.FrameFixture(robot, frame);
+        Rendering r = awaitRenderAfter(null);
+        Framebuffer expected = r.framebuffer();
+        run(() -> frame.view().actualSize());
+        robot.waitForIdle();
+        assertThat(screenPixelsDifferingFrom(expected)).isZero();
+    }
+
+    private int screenPixelsDifferingFrom(Framebuffer expected) throws Exception {
+        java.awt.Rectangle onScreen = edt(() -> {
+            java.awt.Rectangle rect = frame.view().toScreen(0, 0, expected.width(), expected.height());
+            java.awt.Point origin = frame.view().getLocationOnScreen();
+            rect.translate(origin.x, origin.y);
+            return rect;
+        });
+        assertThat(onScreen.getSize()).isEqualTo(new java.awt.Dimension(expected.width(), expected.height()));
+        BufferedImage screen = new java.awt.Robot().createScreenCapture(onScreen);
+        int differing = 0;
+        for (int y = 0; y < expected.height(); y++) {
+            for (int x = 0; x < expected.width(); x++) {
+                if ((screen.getRGB(x, y) & 0xFFFFFF) != expected.rgb8(x, y)) {
+                    differing++;
+                }
+            }
+        }
+        return differing;
     }
 
     @Test

@@ -1,0 +1,93 @@
+package raytracer.ui;
+
+import java.awt.Rectangle;
+import java.awt.Robot;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.UUID;
+import java.util.prefs.Preferences;
+import javax.imageio.ImageIO;
+import javax.swing.SwingUtilities;
+import raytracer.lang.SceneParser;
+
+/**
+ * Takes the screenshots of docs/window.md: opens the window on the bundled scene with
+ * preferences of its own, waits for the render, optionally clicks a pixel or breaks a line of
+ * the scene, and saves the window as PNG. Run under a display (Xvfb) with:
+ *
+ * <pre>
+ * java -cp TEST_CLASSPATH raytracer.ui.WindowScreenshot OUT.png [inspect X Y | error]
+ * </pre>
+ */
+public final class WindowScreenshot {
+
+    private WindowScreenshot() {
+    }
+
+    public static void main(String[] args) throws Exception {
+        Path out = Path.of(args[0]);
+        String mode = args.length > 1 ? args[1] : "";
+        Preferences prefs = Preferences.userRoot().node("raytracer-screenshot/" + UUID.randomUUID());
+        MainFrame[] frame = new MainFrame[1];
+        SwingUtilities.invokeAndWait(() -> {
+            RaytracerWindow.installLookAndFeel();
+            frame[0] = new MainFrame(new MainFrame.Options(prefs, SceneParser::parse));
+            frame[0].setBounds(0, 0, 1360, 860);
+            frame[0].setVisible(true);
+            frame[0].openDefaultScene();
+        });
+        MainFrame f = frame[0];
+        waitFor(() -> f.shown() != null && f.shown().finished());
+        if (mode.equals("inspect")) {
+            int x = Integer.parseInt(args[2]), y = Integer.parseInt(args[3]);
+            SwingUtilities.invokeAndWait(() -> f.inspect(x, y));
+            waitFor(() -> f.inspector().shown() != null);
+            SwingUtilities.invokeAndWait(() -> {
+                f.showPixelForTests(x, y);
+                f.setEditorShare(0.34);
+            });
+        } else if (mode.equals("error")) {
+            SwingUtilities.invokeAndWait(() -> {
+                String text = f.editor().text().replace("radius 0.6 ", "radius -0.6")
+                        .replace("material jade }", "material jadee }");
+                f.editor().textArea().setText(text);
+                f.render();
+            });
+            waitFor(() -> f.problems().count() > 0);
+            SwingUtilities.invokeAndWait(() -> f.problems().errorList().setSelectedIndex(0));
+            SwingUtilities.invokeAndWait(() -> {
+                var e = f.problems().errorList().getModel().getElementAt(0);
+                f.editor().goTo(e.line(), e.column(), e.length());
+            });
+        }
+        Thread.sleep(700); // let the last paints reach the screen
+        BufferedImage[] shot = new BufferedImage[1];
+        SwingUtilities.invokeAndWait(() -> {
+            try {
+                Rectangle b = f.getBounds();
+                shot[0] = new Robot().createScreenCapture(b);
+            } catch (java.awt.AWTException e) {
+                throw new IllegalStateException(e);
+            }
+        });
+        Files.createDirectories(out.toAbsolutePath().getParent());
+        ImageIO.write(shot[0], "png", out.toFile());
+        SwingUtilities.invokeAndWait(f::close);
+        prefs.removeNode();
+        System.exit(0);
+    }
+
+    private static void waitFor(java.util.function.BooleanSupplier done) throws Exception {
+        long end = System.nanoTime() + 60_000_000_000L;
+        while (System.nanoTime() < end) {
+            boolean[] ok = new boolean[1];
+            SwingUtilities.invokeAndWait(() -> ok[0] = done.getAsBoolean());
+            if (ok[0]) {
+                return;
+            }
+            Thread.sleep(50);
+        }
+        throw new IllegalStateException("timed out");
+    }
+}
