@@ -13,6 +13,7 @@ import javax.swing.event.DocumentListener;
 import javax.swing.text.BadLocationException;
 import javax.swing.text.Element;
 import org.fife.ui.rsyntaxtextarea.AbstractTokenMakerFactory;
+import org.fife.ui.rsyntaxtextarea.ErrorStrip;
 import org.fife.ui.rsyntaxtextarea.RSyntaxDocument;
 import org.fife.ui.rsyntaxtextarea.RSyntaxTextArea;
 import org.fife.ui.rsyntaxtextarea.SyntaxScheme;
@@ -32,7 +33,7 @@ import raytracer.lang.SceneError;
 /**
  * The scene editor: RSyntaxTextArea with the scene language's highlighting, line numbers, code
  * folding on braces, undo, and the scene errors of the last render marked in place (underlined,
- * with the message as tooltip and a mark in the gutter). Tells whether its text differs from the
+ * with the message as tooltip, and a mark on the strip beside the scroll bar). Tells whether its text differs from the
  * text last loaded or saved. Used on the event thread only.
  */
 final class SceneEditor extends JPanel {
@@ -64,13 +65,15 @@ final class SceneEditor extends JPanel {
         area.setTabsEmulated(true);
         area.setMarkOccurrences(true);
         area.setHighlightCurrentLine(true);
-        area.setPaintTabLines(true);
         area.setAnimateBracketMatching(false);
         area.addParser(marks);
         scroll = new RTextScrollPane(area, true);
         scroll.setIconRowHeaderEnabled(true);
         scroll.setBorder(null);
         add(scroll, BorderLayout.CENTER);
+        ErrorStrip strip = new ErrorStrip(area);
+        strip.setName("errorStrip");
+        add(strip, BorderLayout.LINE_END);
         area.getDocument().addDocumentListener(new DocumentListener() {
             @Override
             public void insertUpdate(DocumentEvent e) {
