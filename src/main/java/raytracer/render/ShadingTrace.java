@@ -29,6 +29,11 @@ public record ShadingTrace(List<Bounce> bounces, Rgb color) {
         SHADOWED,
         /** {@code N.L <= 0}: the light is behind the surface; no shadow ray is traced. */
         BEHIND,
+        /**
+         * A smooth mesh: {@code N.L > 0} for the interpolated normal, but the light is behind the
+         * triangle's own face ({@code g.L <= 0}), so it counts as hidden.
+         */
+        BEHIND_FACE,
         /** The material is black or has {@code kd = ks = 0}: no light can add anything. */
         NO_RESPONSE
     }

@@ -104,6 +104,8 @@ final class InspectorReport {
                 case SHADOWED -> row(h, name, "<b>shadowed</b>: something lies between the point and the light"
                         + " (N&middot;L " + num(l.nDotL()) + ")");
                 case BEHIND -> row(h, name, "<b>behind</b> the surface: N&middot;L " + num(l.nDotL()) + " &le; 0");
+                case BEHIND_FACE -> row(h, name, "<b>hidden</b>: behind the triangle's own face, although the"
+                        + " smooth normal faces it (N&middot;L " + num(l.nDotL()) + ")");
                 case NO_RESPONSE -> row(h, name, "no effect: the material is black or has kd = ks = 0");
             }
         }

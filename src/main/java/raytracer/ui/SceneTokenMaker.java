@@ -22,13 +22,14 @@ public final class SceneTokenMaker extends TokenMakerBase {
     static final Set<String> STATEMENTS = Set.of("image", "camera", "render", "ambient", "background", "light",
             "material", "sphere", "plane", "triangle", "mesh", "point_light");
 
-    /** Kinds of a statement (light kinds). */
-    static final Set<String> KINDS = Set.of("directional");
+    /** Words that name a kind or a mode: light kinds, mesh shading, cutoff modes. */
+    static final Set<String> KINDS = Set.of("directional", "smooth", "flat", "auto", "off");
 
     /** Field names inside statements. */
     static final Set<String> FIELDS = Set.of("width", "height", "distance", "fov", "position", "look_at", "up",
             "depth", "samples", "direction", "intensity", "color", "kd", "ks", "n", "center", "radius", "point",
-            "normal", "vertices", "file");
+            "normal", "vertices", "file", "shading", "scale", "rotate", "translate", "adaptive", "max_samples",
+            "cutoff");
 
     /** Value constructors. */
     static final Set<String> FUNCTIONS = Set.of("rgb");

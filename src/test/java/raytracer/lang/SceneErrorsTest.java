@@ -53,7 +53,7 @@ class SceneErrorsTest {
                 error(S + "[[radiu]] 2 }", "unknown field 'radiu' in sphere (did you mean 'radius'?)"),
                 // the suggested field is not reported again as missing
                 error("sphere { [[centre]] <2, 0, -3> radius 0.5 }", "unknown field 'centre' in sphere (did you mean 'center'?)"),
-                error(S + "[[kd]] 0.5 }", "unknown field 'kd' in sphere (its fields are center, radius and material)"),
+                error(S + "[[kd]] 0.5 }", "unknown field 'kd' in sphere (its fields are center, radius, material, scale, rotate and translate)"),
                 error("material m { [[colour]] 0.5 }", "unknown field 'colour' in material (did you mean 'color'?)"),
                 error(S + "material { [[shine]] 3 } }", "unknown field 'shine' in material (its fields are color, kd, ks and n)"),
                 error("image { width 10 [[depth]] 2 }", "unknown field 'depth' in image (its fields are width and height)"),
@@ -188,8 +188,9 @@ class SceneErrorsTest {
                 error("camera { position [[<0, 0, 0>]] }",
                         "camera position and look_at coincide: the camera has no view direction"),
                 error("camera { position <0, 0, 5> up [[<0, 0, -2>]] }", "up is parallel to the view direction"),
-                error("camera { position <1e308, 0, 0> look_at [[<-1e308, 0, 0>]] }",
-                        "camera position and look_at are too far apart: their difference overflows"),
+                error("camera { position [[<1e308, 0, 0>]] look_at <0, 0, 0> }",
+                        "position is out of the geometry's range: coordinates and lengths must not exceed 1e100 "
+                        + "in magnitude"),
                 error("camera { position [[<0, 5, 0>]] }",
                         "the view direction is parallel to the default up <0, 1, 0>: give an up field"),
                 error("camera { position <0, 0, 5> up [[<0, 0, 0>]] }", "up must not be the zero vector"),
