@@ -664,10 +664,7 @@ public final class Bvh implements Intersector {
 
     /** The mesh triangle of entry {@code i}, tested on the hierarchy's copy of its vertices. */
     private double triangle(Ray ray, double tMax, int i) {
-        double[] v = entryVertices;
-        int k = 9 * i;
-        return Watertight.intersect(ray, tMax, v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4], v[k + 5],
-                v[k + 6], v[k + 7], v[k + 8]);
+        return Watertight.intersect(ray, tMax, entryVertices, 9 * i);
     }
 
     /** A traversal stack per thread: nodes to visit and the distances at which the ray enters them. */

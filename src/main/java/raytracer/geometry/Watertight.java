@@ -135,14 +135,78 @@ public final class Watertight {
         // y, 3 in z), carried through the edge functions and the division. This rejects a ray
         // that starts on the triangle, and one that lies in its plane to within rounding, whose
         // tiny det makes the barycentric t meaningless.
+        return t > errorOfT(axs, ays, azs, bxs, bys, bzs, cxs, cys, czs, u, v, w, det)
+                ? t : Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * The same test as {@link #intersect(Ray, double, double, double, double, double, double,
+     * double, double, double, double)}, with the same result bit for bit, on the triangle whose
+     * nine coordinates are {@code v[k..k+8]} (vertex a, then b, then c). It is written for the
+     * hot loop of an acceleration structure: the vertices are read already permuted by the ray's
+     * axes, and the rare case of an edge function that rounds to exactly zero (the exact
+     * recomputation and the tie rule) is left to the general method, so that this one stays small
+     * enough for the compiler to inline. The translated, permuted and sheared coordinates are
+     * computed by the same operations in the same order as there, hence the same doubles.
+     */
+    public static double intersect(Ray ray, double tMax, double[] v, int k) {
+        int kx = ray.kx, ky = ray.ky, kz = ray.kz;
+        double ox = pick(kx, ray.ox, ray.oy, ray.oz), oy = pick(ky, ray.ox, ray.oy, ray.oz),
+                oz = pick(kz, ray.ox, ray.oy, ray.oz);
+        double sx = ray.sx, sy = ray.sy;
+        int ix = k + kx, iy = k + ky, iz = k + kz;
+        double akz = v[iz] - oz, bkz = v[iz + 3] - oz, ckz = v[iz + 6] - oz;
+        double axs = (v[ix] - ox) - sx * akz, ays = (v[iy] - oy) - sy * akz;
+        double bxs = (v[ix + 3] - ox) - sx * bkz, bys = (v[iy + 3] - oy) - sy * bkz;
+        double cxs = (v[ix + 6] - ox) - sx * ckz, cys = (v[iy + 6] - oy) - sy * ckz;
+        double u = cxs * bys - cys * bxs;
+        double w = bxs * ays - bys * axs;
+        double vv = axs * cys - ays * cxs;
+        if (u == 0 || vv == 0 || w == 0) {
+            return intersectOnEdge(ray, tMax, v, k);
+        }
+        if ((u < 0 || vv < 0 || w < 0) && (u > 0 || vv > 0 || w > 0)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return distance(ray.sz, tMax, axs, ays, akz, bxs, bys, bkz, cxs, cys, ckz, u, vv, w);
+    }
+
+    /**
+     * The last steps of the test once the edge functions (none zero) agree in sign: the ray's
+     * {@code t} if it lies in {@code (0, tMax)} beyond its rounding error, else {@code +inf}.
+     */
+    private static double distance(double sz, double tMax, double axs, double ays, double akz,
+                                   double bxs, double bys, double bkz, double cxs, double cys, double ckz,
+                                   double u, double v, double w) {
+        double det = u + v + w;
+        if (det == 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double azs = sz * akz, bzs = sz * bkz, czs = sz * ckz;
+        double t = (u * azs + v * bzs + w * czs) / det;
+        if (!(t > 0 && t < tMax)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return t > errorOfT(axs, ays, azs, bxs, bys, bzs, cxs, cys, czs, u, v, w, det)
+                ? t : Double.POSITIVE_INFINITY;
+    }
+
+    /** The general test on {@code v[k..k+8]}: the cold path of {@link #intersect(Ray, double, double[], int)}. */
+    private static double intersectOnEdge(Ray ray, double tMax, double[] v, int k) {
+        return intersect(ray, tMax, v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4], v[k + 5],
+                v[k + 6], v[k + 7], v[k + 8]);
+    }
+
+    /** The bound on the rounding error of {@code t} described in the general method. */
+    private static double errorOfT(double axs, double ays, double azs, double bxs, double bys, double bzs,
+                                   double cxs, double cys, double czs, double u, double v, double w, double det) {
         double maxX = Math.max(Math.abs(axs), Math.max(Math.abs(bxs), Math.abs(cxs)));
         double maxY = Math.max(Math.abs(ays), Math.max(Math.abs(bys), Math.abs(cys)));
         double maxZ = Math.max(Math.abs(azs), Math.max(Math.abs(bzs), Math.abs(czs)));
         double maxE = Math.max(Math.abs(u), Math.max(Math.abs(v), Math.abs(w)));
         double errX = GAMMA5 * (maxX + maxZ), errY = GAMMA5 * (maxY + maxZ), errZ = GAMMA3 * maxZ;
         double errE = 2 * (GAMMA2 * maxX * maxY + errY * maxX + errX * maxY);
-        double errT = 3 * (GAMMA3 * maxE * maxZ + errE * maxZ + errZ * maxE) / Math.abs(det);
-        return t > errT ? t : Double.POSITIVE_INFINITY;
+        return 3 * (GAMMA3 * maxE * maxZ + errE * maxZ + errZ * maxE) / Math.abs(det);
     }
 
     /**

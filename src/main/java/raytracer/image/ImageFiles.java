@@ -1,6 +1,7 @@
 package raytracer.image;
 
 import java.awt.image.BufferedImage;
+import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.AtomicMoveNotSupportedException;
@@ -11,6 +12,7 @@ import java.util.Iterator;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageWriter;
 import javax.imageio.stream.ImageOutputStream;
+import javax.imageio.stream.MemoryCacheImageOutputStream;
 import raytracer.render.Framebuffer;
 
 /**
@@ -32,8 +34,23 @@ public final class ImageFiles {
         return image;
     }
 
+    /**
+     * Writes the framebuffer's 8-bit image ({@link #toImage}) to {@code target} in the format its
+     * extension names; PNG goes through the project's own encoder, which needs no AWT or ImageIO
+     * classes (the same pixels; faster in a fresh process).
+     */
     public static void write(Framebuffer fb, Path target) throws IOException {
-        write(toImage(fb), target);
+        ImageFormat format = ImageFormat.of(target).orElseThrow(() -> new UnsupportedFormatException(target));
+        if (format == ImageFormat.PNG) {
+            int[] rgb = fb.toRgb8();
+            writeAtomically(target, file -> {
+                try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file), 1 << 16)) {
+                    PngEncoder.write(rgb, fb.width(), fb.height(), out);
+                }
+            });
+        } else {
+            write(toImage(fb), target, format);
+        }
     }
 
     /**
@@ -48,6 +65,15 @@ public final class ImageFiles {
     }
 
     public static void write(BufferedImage image, Path target, ImageFormat format) throws IOException {
+        writeAtomically(target, file -> encode(image, file, format));
+    }
+
+    /** Writes a file's bytes; {@link #writeAtomically} makes them durable. */
+    private interface Encoding {
+        void writeTo(Path file) throws IOException;
+    }
+
+    private static void writeAtomically(Path target, Encoding encoding) throws IOException {
         Path absolute = target.toAbsolutePath();
         Path dir = absolute.getParent();
         if (dir == null || !Files.isDirectory(dir)) {
@@ -59,7 +85,11 @@ public final class ImageFiles {
         Path tmp = Files.createTempFile(dir, "." + absolute.getFileName() + ".", ".part");
         boolean moved = false;
         try {
-            encode(image, tmp, format);
+            encoding.writeTo(tmp);
+            // Make the bytes durable before the rename makes them visible.
+            try (var channel = java.nio.channels.FileChannel.open(tmp, java.nio.file.StandardOpenOption.WRITE)) {
+                channel.force(true);
+            }
             try {
                 Files.move(tmp, absolute, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
             } catch (AtomicMoveNotSupportedException e) {
@@ -79,18 +109,16 @@ public final class ImageFiles {
             throw new IOException("no ImageIO writer for " + format.extension() + " is installed");
         }
         ImageWriter writer = writers.next();
-        try (OutputStream out = Files.newOutputStream(file);
-             ImageOutputStream stream = ImageIO.createImageOutputStream(out)) {
+        // The stream buffers in memory: ImageIO.createImageOutputStream would, by default, cache
+        // the whole image in a temporary file of its own before copying it to ours.
+        try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file), 1 << 16);
+             ImageOutputStream stream = new MemoryCacheImageOutputStream(out)) {
             writer.setOutput(stream);
             writer.write(image);
             stream.flush();
             out.flush();
         } finally {
             writer.dispose();
-        }
-        // Make the bytes durable before the rename makes them visible.
-        try (var channel = java.nio.channels.FileChannel.open(file, java.nio.file.StandardOpenOption.WRITE)) {
-            channel.force(true);
         }
     }
 }
