@@ -156,17 +156,31 @@ public final class Watertight {
         double sx = ray.sx, sy = ray.sy;
         int ix = k + kx, iy = k + ky, iz = k + kz;
         double akz = v[iz] - oz, bkz = v[iz + 3] - oz, ckz = v[iz + 6] - oz;
-        double axs = (v[ix] - ox) - sx * akz, ays = (v[iy] - oy) - sy * akz;
-        double bxs = (v[ix + 3] - ox) - sx * bkz, bys = (v[iy + 3] - oy) - sy * bkz;
-        double cxs = (v[ix + 6] - ox) - sx * ckz, cys = (v[iy + 6] - oy) - sy * ckz;
+        return sheared(ray, tMax, v, k,
+                (v[ix] - ox) - sx * akz, (v[iy] - oy) - sy * akz, akz,
+                (v[ix + 3] - ox) - sx * bkz, (v[iy + 3] - oy) - sy * bkz, bkz,
+                (v[ix + 6] - ox) - sx * ckz, (v[iy + 6] - oy) - sy * ckz, ckz);
+    }
+
+    /**
+     * The test on the translated and sheared vertices ({@code axs, ays} and the unsheared depth
+     * {@code akz} of vertex a, and so on), split from {@link #intersect(Ray, double, double[], int)}
+     * so that each part is small enough to be inlined. The mixed-sign test comes first: a zero
+     * edge function, recomputed exactly, cannot make a triangle with edge functions of both signs
+     * a hit, so the general method (the exact recomputation and the tie rule) is called only when
+     * none are of opposite signs and one is zero.
+     */
+    private static double sheared(Ray ray, double tMax, double[] v, int k,
+                                  double axs, double ays, double akz, double bxs, double bys, double bkz,
+                                  double cxs, double cys, double ckz) {
         double u = cxs * bys - cys * bxs;
-        double w = bxs * ays - bys * axs;
         double vv = axs * cys - ays * cxs;
-        if (u == 0 || vv == 0 || w == 0) {
-            return intersectOnEdge(ray, tMax, v, k);
-        }
+        double w = bxs * ays - bys * axs;
         if ((u < 0 || vv < 0 || w < 0) && (u > 0 || vv > 0 || w > 0)) {
             return Double.POSITIVE_INFINITY;
+        }
+        if (u == 0 || vv == 0 || w == 0) {
+            return intersectOnEdge(ray, tMax, v, k);
         }
         return distance(ray.sz, tMax, axs, ays, akz, bxs, bys, bkz, cxs, cys, ckz, u, vv, w);
     }
