@@ -53,6 +53,30 @@ public final class Ray {
         this.sz = 1.0 / dk;
     }
 
+    /**
+     * A ray from {@code (ox, oy, oz)} in the direction of {@code direction}: the same as
+     * {@code new Ray(ox, oy, oz, direction.dx, direction.dy, direction.dz)}, field for field, with
+     * the values that depend on the direction alone copied instead of computed again (for the many
+     * shadow rays towards one directional light).
+     */
+    public Ray(double ox, double oy, double oz, Ray direction) {
+        this.ox = ox;
+        this.oy = oy;
+        this.oz = oz;
+        this.dx = direction.dx;
+        this.dy = direction.dy;
+        this.dz = direction.dz;
+        this.invDx = direction.invDx;
+        this.invDy = direction.invDy;
+        this.invDz = direction.invDz;
+        this.kx = direction.kx;
+        this.ky = direction.ky;
+        this.kz = direction.kz;
+        this.sx = direction.sx;
+        this.sy = direction.sy;
+        this.sz = direction.sz;
+    }
+
     private double component(int axis) {
         return axis == 0 ? dx : axis == 1 ? dy : dz;
     }

@@ -41,8 +41,17 @@ public final class RayOffset {
      */
     public static Vec3 origin(SurfacePoint surface, Vec3 side) {
         Vec3 p = surface.point();
-        double scale = Math.max(p.maxAbs(), surface.magnitude());
-        double eps = OFFSET_ULPS * Math.ulp(Math.max(scale, Double.MIN_NORMAL));
+        double eps = distance(surface);
         return new Vec3(p.x() + eps * side.x(), p.y() + eps * side.y(), p.z() + eps * side.z());
+    }
+
+    /**
+     * The length of the offset at {@code surface}: {@link #origin} is the point plus this times
+     * the unit normal, component by component (for callers that keep the normal in local
+     * variables).
+     */
+    public static double distance(SurfacePoint surface) {
+        double scale = Math.max(surface.point().maxAbs(), surface.magnitude());
+        return OFFSET_ULPS * Math.ulp(Math.max(scale, Double.MIN_NORMAL));
     }
 }

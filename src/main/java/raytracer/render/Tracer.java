@@ -48,11 +48,17 @@ import raytracer.shading.Material;
 public final class Tracer {
 
     private final PreparedScene s;
+    /** Per light, a ray from the world's origin towards it, whose direction terms shadow rays copy. */
+    private final Ray[] toLight;
     private long rays;
     private long pathKey;
 
     public Tracer(PreparedScene scene) {
         this.s = scene;
+        this.toLight = new Ray[scene.lx.length];
+        for (int j = 0; j < toLight.length; j++) {
+            toLight[j] = new Ray(0, 0, 0, scene.lx[j], scene.ly[j], scene.lz[j]);
+        }
     }
 
     /** Rays traced so far by this tracer. */
@@ -123,12 +129,12 @@ public final class Tracer {
                 nd = -nd;
             }
             // g: the geometric normal turned against the ray; secondary rays leave by its side.
-            Vec3 g = new Vec3(nx, ny, nz);
+            double gx = nx, gy = ny, gz = nz;
             boolean smooth = sp.isSmooth();
             if (smooth) {
                 // N becomes the interpolated shading normal, turned to the side of g.
                 Vec3 sn = sp.shadingNormal();
-                double sgn = sn.dot(g) < 0 ? -1 : 1;
+                double sgn = sn.x() * gx + sn.y() * gy + sn.z() * gz < 0 ? -1 : 1;
                 nx = sgn * sn.x();
                 ny = sgn * sn.y();
                 nz = sgn * sn.z();
@@ -143,7 +149,9 @@ public final class Tracer {
                 rec.hit(hit.shape(), hit.t(), sp.point(), new Vec3(nx, ny, nz), m, lr, lg, lb);
             }
 
-            Vec3 origin = null; // where secondary rays start, computed once if needed
+            // Where secondary rays start (the point offset along g), computed once if needed.
+            double ox = 0, oy = 0, oz = 0;
+            boolean haveOrigin = false;
             if ((kd > 0 || ks > 0) && !m.color().isBlack()) {
                 for (int j = 0; j < s.lx.length; j++) {
                     double ljx = s.lx[j], ljy = s.ly[j], ljz = s.lz[j];
@@ -154,7 +162,7 @@ public final class Tracer {
                         }
                         continue; // the light is behind the surface: no shadow ray
                     }
-                    if (smooth && !(g.x() * ljx + g.y() * ljy + g.z() * ljz > 0)) {
+                    if (smooth && !(gx * ljx + gy * ljy + gz * ljz > 0)) {
                         // Lit by the shading normal, but behind the triangle itself: a shadow
                         // ray from here would start inside the surface and hit the mesh at once.
                         if (rec != null) {
@@ -162,12 +170,16 @@ public final class Tracer {
                         }
                         continue;
                     }
-                    if (origin == null) {
-                        origin = RayOffset.origin(sp, g);
+                    if (!haveOrigin) {
+                        double eps = RayOffset.distance(sp);
+                        Vec3 p = sp.point();
+                        ox = p.x() + eps * gx;
+                        oy = p.y() + eps * gy;
+                        oz = p.z() + eps * gz;
+                        haveOrigin = true;
                     }
                     rays++;
-                    if (s.world.occluded(new Ray(origin.x(), origin.y(), origin.z(), ljx, ljy, ljz),
-                            Double.POSITIVE_INFINITY)) {
+                    if (s.world.occluded(new Ray(ox, oy, oz, toLight[j]), Double.POSITIVE_INFINITY)) {
                         key = mix(key, -1L - j);
                         if (rec != null) {
                             rec.light(j, ShadingTrace.Visibility.SHADOWED, nl);
@@ -223,20 +235,24 @@ public final class Tracer {
             if (rec != null) {
                 rec.endHit(lr, lg, lb, ShadingTrace.End.REFLECTED);
             }
-            if (origin == null) {
-                origin = RayOffset.origin(sp, g);
+            if (!haveOrigin) {
+                double eps = RayOffset.distance(sp);
+                Vec3 p = sp.point();
+                ox = p.x() + eps * gx;
+                oy = p.y() + eps * gy;
+                oz = p.z() + eps * gz;
             }
             double rx = dx - 2 * nd * nx, ry = dy - 2 * nd * ny, rz = dz - 2 * nd * nz;
-            if (smooth && !(rx * g.x() + ry * g.y() + rz * g.z() > 0)) {
+            if (smooth && !(rx * gx + ry * gy + rz * gz > 0)) {
                 // The mirror direction about the shading normal points into the surface: reflect
                 // about the geometric normal instead, so that the ray leaves on the side it came from.
-                double gd = g.x() * dx + g.y() * dy + g.z() * dz;
-                rx = dx - 2 * gd * g.x();
-                ry = dy - 2 * gd * g.y();
-                rz = dz - 2 * gd * g.z();
+                double gd = gx * dx + gy * dy + gz * dz;
+                rx = dx - 2 * gd * gx;
+                ry = dy - 2 * gd * gy;
+                rz = dz - 2 * gd * gz;
             }
             double rl = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            ray = new Ray(origin.x(), origin.y(), origin.z(), rx / rl, ry / rl, rz / rl);
+            ray = new Ray(ox, oy, oz, rx / rl, ry / rl, rz / rl);
         }
         out[0] = cr;
         out[1] = cg;
