@@ -8,8 +8,13 @@ import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.nio.file.attribute.PosixFilePermission;
+import java.nio.file.attribute.PosixFilePermissions;
 import java.util.Iterator;
+import java.util.Set;
+import javax.imageio.IIOImage;
 import javax.imageio.ImageIO;
+import javax.imageio.ImageWriteParam;
 import javax.imageio.ImageWriter;
 import javax.imageio.stream.ImageOutputStream;
 import javax.imageio.stream.MemoryCacheImageOutputStream;
@@ -34,23 +39,8 @@ public final class ImageFiles {
         return image;
     }
 
-    /**
-     * Writes the framebuffer's 8-bit image ({@link #toImage}) to {@code target} in the format its
-     * extension names; PNG goes through the project's own encoder, which needs no AWT or ImageIO
-     * classes (the same pixels; faster in a fresh process).
-     */
     public static void write(Framebuffer fb, Path target) throws IOException {
-        ImageFormat format = ImageFormat.of(target).orElseThrow(() -> new UnsupportedFormatException(target));
-        if (format == ImageFormat.PNG) {
-            int[] rgb = fb.toRgb8();
-            writeAtomically(target, file -> {
-                try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file), 1 << 16)) {
-                    PngEncoder.write(rgb, fb.width(), fb.height(), out);
-                }
-            });
-        } else {
-            write(toImage(fb), target, format);
-        }
+        write(toImage(fb), target);
     }
 
     /**
@@ -86,6 +76,7 @@ public final class ImageFiles {
         boolean moved = false;
         try {
             encoding.writeTo(tmp);
+            givePermissions(tmp, absolute);
             // Make the bytes durable before the rename makes them visible.
             try (var channel = java.nio.channels.FileChannel.open(tmp, java.nio.file.StandardOpenOption.WRITE)) {
                 channel.force(true);
@@ -103,6 +94,25 @@ public final class ImageFiles {
         }
     }
 
+    /**
+     * A temporary file is private to its owner (rw-------); the image takes the permissions of
+     * the file it replaces, or those of an ordinary new file (rw-r--r--), so that a render is as
+     * readable as any file the user writes.
+     */
+    private static void givePermissions(Path tmp, Path target) throws IOException {
+        try {
+            Set<PosixFilePermission> perms = Files.exists(target)
+                    ? Files.getPosixFilePermissions(target)
+                    : PosixFilePermissions.fromString("rw-r--r--");
+            Files.setPosixFilePermissions(tmp, perms);
+        } catch (UnsupportedOperationException e) {
+            // Not a POSIX file system: the temporary file already has the folder's default access.
+        }
+    }
+
+    /** ImageIO's PNG quality: 1 is the fastest deflate level, 0 the smallest file. */
+    private static final float PNG_COMPRESSION_QUALITY = 0.75f;
+
     private static void encode(BufferedImage image, Path file, ImageFormat format) throws IOException {
         Iterator<ImageWriter> writers = ImageIO.getImageWritersByFormatName(format.imageIoName());
         if (!writers.hasNext()) {
@@ -114,7 +124,14 @@ public final class ImageFiles {
         try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file), 1 << 16);
              ImageOutputStream stream = new MemoryCacheImageOutputStream(out)) {
             writer.setOutput(stream);
-            writer.write(image);
+            ImageWriteParam param = writer.getDefaultWriteParam();
+            if (format == ImageFormat.PNG && param.canWriteCompressed()) {
+                // Deflate at a low level: about twice as fast as the default, files a few percent
+                // larger; PNG is lossless whatever the level.
+                param.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
+                param.setCompressionQuality(PNG_COMPRESSION_QUALITY);
+            }
+            writer.write(null, new IIOImage(image, null, null), param);
             stream.flush();
             out.flush();
         } finally {

@@ -122,6 +122,20 @@ class ImageFilesTest {
     }
 
     @Test
+    void aNewImageIsReadableByOthersAndAReplacedOneKeepsItsPermissions() throws IOException {
+        org.junit.jupiter.api.Assumptions.assumeTrue(dir.getFileSystem().supportedFileAttributeViews().contains("posix"));
+        BufferedImage image = new BufferedImage(2, 2, BufferedImage.TYPE_INT_RGB);
+        Path fresh = dir.resolve("fresh.png");
+        ImageFiles.write(image, fresh);
+        assertEquals("rw-r--r--", java.nio.file.attribute.PosixFilePermissions.toString(Files.getPosixFilePermissions(fresh)));
+        Path kept = dir.resolve("kept.ppm");
+        ImageFiles.write(image, kept);
+        Files.setPosixFilePermissions(kept, java.nio.file.attribute.PosixFilePermissions.fromString("rw-rw----"));
+        ImageFiles.write(image, kept);
+        assertEquals("rw-rw----", java.nio.file.attribute.PosixFilePermissions.toString(Files.getPosixFilePermissions(kept)));
+    }
+
+    @Test
     void aMissingFolderIsAnIoError() {
         BufferedImage image = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB);
         assertThrows(IOException.class, () -> ImageFiles.write(image, dir.resolve("no/such/folder/x.png")));
