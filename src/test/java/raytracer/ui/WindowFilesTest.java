@@ -33,8 +33,9 @@ class WindowFilesTest extends WindowTestSupport {
         shortcut(KeyEvent.VK_O);
         JFileChooserFixture chooser = JFileChooserFinder.findFileChooser("openChooser").using(robot);
         assertThat(edt(() -> chooser.target().getFileFilter().getDescription())).isEqualTo("Scene files (*.scene)");
-        chooser.setCurrentDirectory(dir.toFile());
-        chooser.fileNameTextBox().setText("a.scene");
+        // an absolute path: the chooser changes folders asynchronously, a bare name could resolve
+        // against the folder it showed before
+        chooser.fileNameTextBox().setText(a.toString());
         chooser.approve();
         Rendering ra = awaitRenderAfter(before);
         assertThat(ra.image.getWidth()).isEqualTo(20);
@@ -119,10 +120,10 @@ class WindowFilesTest extends WindowTestSupport {
         JOptionPaneFixture ask = JOptionPaneFinder.findOptionPane().using(robot);
         ask.requireTitle("Unsaved Changes");
         ask.buttonWithText("Cancel").click();
+        awaitNoDialog();
         assertThat(edt(() -> frame.editor().text())).startsWith("// an edit");
 
-        focusView();
-        robot.pressAndReleaseKey(KeyEvent.VK_F5);
+        window.button("tool.menu.reload").click(); // after a dialog: see WindowSaveImageTest.openSaveDialog
         JOptionPaneFinder.findOptionPane().using(robot).buttonWithText("Discard").click();
         awaitRenderAfter(first);
         assertThat(edt(() -> frame.editor().text())).isEqualTo(sized(20));
@@ -139,6 +140,7 @@ class WindowFilesTest extends WindowTestSupport {
         dialog.checkBox("setting.threads.perCore").uncheck();
         dialog.spinner("setting.threads").enterTextAndCommit("1");
         dialog.button("settings.ok").click();
+        awaitNoDialog();
 
         Rendering second = awaitRenderAfter(first);
         assertThat(second.image.getWidth()).isEqualTo(48);
@@ -148,10 +150,11 @@ class WindowFilesTest extends WindowTestSupport {
         assertThat(prefs.get(Setting.HEIGHT.key(), null)).isNull();
 
         // back to the scene's value
-        shortcut(KeyEvent.VK_COMMA);
+        window.button("tool.menu.settings").click();
         dialog = WindowFinder.findDialog("settingsDialog").using(robot);
         dialog.checkBox("setting.width.fromScene").requireNotSelected().check();
         dialog.button("settings.ok").click();
+        awaitNoDialog();
         Rendering third = awaitRenderAfter(second);
         assertThat(third.image.getWidth()).isEqualTo(20);
     }
@@ -162,9 +165,10 @@ class WindowFilesTest extends WindowTestSupport {
         run(() -> frame.editor().textArea().append("\n// more"));
         shortcut(KeyEvent.VK_Q);
         JOptionPaneFinder.findOptionPane().using(robot).buttonWithText("Cancel").click();
+        awaitNoDialog();
         assertThat(edt(frame::isDisplayable)).isTrue();
 
-        shortcut(KeyEvent.VK_Q);
+        window.close(); // closing the window asks the same
         JOptionPaneFinder.findOptionPane().using(robot).buttonWithText("Discard").click();
         await("the window to close", () -> !edt(frame::isDisplayable), RENDER_TIMEOUT);
         assertThat(Files.readString(dir.resolve("q.scene"))).isEqualTo(sized(20));

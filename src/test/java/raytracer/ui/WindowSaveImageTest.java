@@ -24,20 +24,22 @@ class WindowSaveImageTest extends WindowTestSupport {
         Framebuffer fb = r.framebuffer();
 
         // PPM chosen by the filter: the extension is added
-        JFileChooserFixture chooser = openSaveDialog();
+        JFileChooserFixture chooser = openSaveDialog(true);
         selectFilter(chooser, "PPM");
-        chooser.fileNameTextBox().setText("picture");
+        chooser.fileNameTextBox().setText(dir.resolve("picture").toString());
         chooser.approve();
+        awaitNoDialog();
         Path ppm = dir.resolve("picture.ppm");
         await("the PPM to be written", () -> Files.exists(ppm), RENDER_TIMEOUT);
         assertThat(Files.readAllBytes(ppm)).startsWith("P6".getBytes());
         assertSameImage(read(ppm), fb);
 
         // PNG chosen by the extension typed, whatever the filter
-        chooser = openSaveDialog();
+        chooser = openSaveDialog(false);
         selectFilter(chooser, "PPM");
-        chooser.fileNameTextBox().setText("picture.png");
+        chooser.fileNameTextBox().setText(dir.resolve("picture.png").toString());
         chooser.approve();
+        awaitNoDialog();
         Path png = dir.resolve("picture.png");
         await("the PNG to be written", () -> Files.exists(png), RENDER_TIMEOUT);
         assertSameImage(read(png), fb);
@@ -45,27 +47,35 @@ class WindowSaveImageTest extends WindowTestSupport {
 
         // the same name again: the window asks; No leaves the file alone, Yes replaces it
         Files.write(png, new byte[] {1, 2, 3});
-        chooser = openSaveDialog();
-        chooser.fileNameTextBox().setText("picture.png");
+        chooser = openSaveDialog(false);
+        chooser.fileNameTextBox().setText(dir.resolve("picture.png").toString());
         chooser.approve();
         JOptionPaneFixture ask = JOptionPaneFinder.findOptionPane().using(robot);
         ask.requireWarningMessage().requireMessage("picture.png already exists.\nDo you want to replace it?");
         ask.noButton().click();
+        awaitNoDialog();
         assertThat(Files.readAllBytes(png)).containsExactly(1, 2, 3);
 
-        chooser = openSaveDialog();
-        chooser.fileNameTextBox().setText("picture.png");
+        chooser = openSaveDialog(false);
+        chooser.fileNameTextBox().setText(dir.resolve("picture.png").toString());
         chooser.approve();
         JOptionPaneFinder.findOptionPane().using(robot).yesButton().click();
         await("the PNG to be replaced", () -> sizeOf(png) > 3, RENDER_TIMEOUT);
         assertSameImage(read(png), fb);
     }
 
-    private JFileChooserFixture openSaveDialog() {
-        shortcut(KeyEvent.VK_S);
-        JFileChooserFixture chooser = JFileChooserFinder.findFileChooser("saveImageChooser").using(robot);
-        chooser.setCurrentDirectory(dir.toFile());
-        return chooser;
+    /**
+     * Opens Save Image As with Ctrl+S, or with the toolbar: without a window manager a frame does
+     * not always get the keyboard focus back when a dialog closes, but clicks need no focus.
+     */
+    private JFileChooserFixture openSaveDialog(boolean byKey) {
+        if (byKey) {
+            shortcut(KeyEvent.VK_S);
+        } else {
+            window.button("tool.menu.saveImage").click();
+        }
+        // names are typed as absolute paths: the chooser changes folders asynchronously
+        return JFileChooserFinder.findFileChooser("saveImageChooser").using(robot);
     }
 
     private static void selectFilter(JFileChooserFixture chooser, String name) {

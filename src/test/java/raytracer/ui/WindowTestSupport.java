@@ -145,6 +145,13 @@ abstract class WindowTestSupport {
         }
     }
 
+    /** Waits until no dialog is showing (one that was just closed may still be on screen). */
+    void awaitNoDialog() {
+        await("the dialog to close", () -> edt(() -> java.util.Arrays.stream(java.awt.Window.getWindows())
+                .noneMatch(w -> w instanceof java.awt.Dialog && w.isShowing())), RENDER_TIMEOUT);
+        robot.waitForIdle();
+    }
+
     /** Runs {@code r} on the event thread and waits for it. */
     static void run(Runnable r) {
         GuiActionRunner.execute(() -> {
