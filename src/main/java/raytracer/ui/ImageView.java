@@ -62,6 +62,8 @@ final class ImageView extends JComponent {
     private Supplier<Collection<Tile>> activeTiles = List::of;
     private Point inspected;
     private boolean fit = true;
+    /** While tiles arrive: scale with nearest neighbour, which costs the display little. */
+    private boolean progressive;
     private double scale = 1;
     /** The image point shown at the centre of the component when not fitting. */
     private double centreX, centreY;
@@ -184,6 +186,18 @@ final class ImageView extends JComponent {
 
     BufferedImage image() {
         return image;
+    }
+
+    /**
+     * While a render is in progress the image is scaled with nearest neighbour, cheap for the
+     * display (the X server of a virtual display scales in software, on the same cores as the
+     * render); when it ends, the whole image is drawn again, smoothed.
+     */
+    void setProgressive(boolean p) {
+        if (p != progressive) {
+            progressive = p;
+            repaint();
+        }
     }
 
     /** Outlines pixel {@code p} (null: none). */
@@ -471,8 +485,8 @@ final class ImageView extends JComponent {
         }
         Graphics2D gi = (Graphics2D) g.create();
         try {
-            // Whole-number zooms show crisp pixels; other scales are smoothed.
-            boolean crisp = s >= 2 || s == Math.rint(s);
+            // Whole-number zooms show crisp pixels; other scales are smoothed, once the render ends.
+            boolean crisp = s >= 2 || s == Math.rint(s) || progressive;
             gi.setRenderingHint(RenderingHints.KEY_INTERPOLATION, crisp
                     ? RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR : RenderingHints.VALUE_INTERPOLATION_BILINEAR);
             gi.translate(o.x, o.y);

@@ -667,6 +667,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         editor.showErrors(List.of());
         shown = r;
         view.show(r.image, r::activeTiles, r.overPrevious);
+        view.setProgressive(true);
         if (inspected != null && (inspected.x >= r.image.getWidth() || inspected.y >= r.image.getHeight())) {
             inspected = null;
             view.setInspected(null);
@@ -689,6 +690,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         }
         frame();
         frameTimer.stop();
+        view.setProgressive(false);
         RenderStats s = r.stats();
         cancelAction.setEnabled(controller.busy());
         switch (s.outcome()) {

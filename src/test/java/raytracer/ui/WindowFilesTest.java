@@ -35,8 +35,7 @@ class WindowFilesTest extends WindowTestSupport {
         assertThat(edt(() -> chooser.target().getFileFilter().getDescription())).isEqualTo("Scene files (*.scene)");
         // an absolute path: the chooser changes folders asynchronously, a bare name could resolve
         // against the folder it showed before
-        chooser.fileNameTextBox().setText(a.toString());
-        chooser.approve();
+        approve(chooser, a);
         Rendering ra = awaitRenderAfter(before);
         assertThat(ra.image.getWidth()).isEqualTo(20);
         assertThat(edt(frame::file)).isEqualTo(a);
@@ -119,12 +118,11 @@ class WindowFilesTest extends WindowTestSupport {
         robot.pressAndReleaseKey(KeyEvent.VK_F5);
         JOptionPaneFixture ask = JOptionPaneFinder.findOptionPane().using(robot);
         ask.requireTitle("Unsaved Changes");
-        ask.buttonWithText("Cancel").click();
-        awaitNoDialog();
+        answer("Cancel");
         assertThat(edt(() -> frame.editor().text())).startsWith("// an edit");
 
         window.button("tool.menu.reload").click(); // after a dialog: see WindowSaveImageTest.openSaveDialog
-        JOptionPaneFinder.findOptionPane().using(robot).buttonWithText("Discard").click();
+        answer("Discard");
         awaitRenderAfter(first);
         assertThat(edt(() -> frame.editor().text())).isEqualTo(sized(20));
         assertThat(edt(frame::getTitle)).isEqualTo("edited.scene — Raytracer");
@@ -135,11 +133,14 @@ class WindowFilesTest extends WindowTestSupport {
         Rendering first = openAndRender(scene("s.scene", sized(20)));
         shortcut(KeyEvent.VK_COMMA);
         DialogFixture dialog = WindowFinder.findDialog("settingsDialog").using(robot);
-        dialog.checkBox("setting.width.fromScene").requireSelected().uncheck();
-        dialog.spinner("setting.width").enterTextAndCommit("48");
-        dialog.checkBox("setting.threads.perCore").uncheck();
-        dialog.spinner("setting.threads").enterTextAndCommit("1");
-        dialog.button("settings.ok").click();
+        dialog.checkBox("setting.width.fromScene").requireSelected();
+        press(dialog.checkBox("setting.width.fromScene").target());
+        javax.swing.JSpinner width = dialog.spinner("setting.width").requireEnabled().target();
+        run(() -> width.setValue(48));
+        press(dialog.checkBox("setting.threads.perCore").target());
+        javax.swing.JSpinner threads = dialog.spinner("setting.threads").requireEnabled().target();
+        run(() -> threads.setValue(1));
+        press(dialog.button("settings.ok").target());
         awaitNoDialog();
 
         Rendering second = awaitRenderAfter(first);
@@ -152,8 +153,10 @@ class WindowFilesTest extends WindowTestSupport {
         // back to the scene's value
         window.button("tool.menu.settings").click();
         dialog = WindowFinder.findDialog("settingsDialog").using(robot);
-        dialog.checkBox("setting.width.fromScene").requireNotSelected().check();
-        dialog.button("settings.ok").click();
+        dialog.checkBox("setting.width.fromScene").requireNotSelected();
+        press(dialog.checkBox("setting.width.fromScene").target());
+        dialog.spinner("setting.width").requireDisabled();
+        press(dialog.button("settings.ok").target());
         awaitNoDialog();
         Rendering third = awaitRenderAfter(second);
         assertThat(third.image.getWidth()).isEqualTo(20);
@@ -164,12 +167,11 @@ class WindowFilesTest extends WindowTestSupport {
         openAndRender(scene("q.scene", sized(20)));
         run(() -> frame.editor().textArea().append("\n// more"));
         shortcut(KeyEvent.VK_Q);
-        JOptionPaneFinder.findOptionPane().using(robot).buttonWithText("Cancel").click();
-        awaitNoDialog();
+        answer("Cancel");
         assertThat(edt(frame::isDisplayable)).isTrue();
 
         window.close(); // closing the window asks the same
-        JOptionPaneFinder.findOptionPane().using(robot).buttonWithText("Discard").click();
+        answer("Discard");
         await("the window to close", () -> !edt(frame::isDisplayable), RENDER_TIMEOUT);
         assertThat(Files.readString(dir.resolve("q.scene"))).isEqualTo(sized(20));
     }

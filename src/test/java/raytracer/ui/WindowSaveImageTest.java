@@ -26,8 +26,7 @@ class WindowSaveImageTest extends WindowTestSupport {
         // PPM chosen by the filter: the extension is added
         JFileChooserFixture chooser = openSaveDialog(true);
         selectFilter(chooser, "PPM");
-        chooser.fileNameTextBox().setText(dir.resolve("picture").toString());
-        chooser.approve();
+        approve(chooser, dir.resolve("picture"));
         awaitNoDialog();
         Path ppm = dir.resolve("picture.ppm");
         await("the PPM to be written", () -> Files.exists(ppm), RENDER_TIMEOUT);
@@ -37,8 +36,7 @@ class WindowSaveImageTest extends WindowTestSupport {
         // PNG chosen by the extension typed, whatever the filter
         chooser = openSaveDialog(false);
         selectFilter(chooser, "PPM");
-        chooser.fileNameTextBox().setText(dir.resolve("picture.png").toString());
-        chooser.approve();
+        approve(chooser, dir.resolve("picture.png"));
         awaitNoDialog();
         Path png = dir.resolve("picture.png");
         await("the PNG to be written", () -> Files.exists(png), RENDER_TIMEOUT);
@@ -48,18 +46,15 @@ class WindowSaveImageTest extends WindowTestSupport {
         // the same name again: the window asks; No leaves the file alone, Yes replaces it
         Files.write(png, new byte[] {1, 2, 3});
         chooser = openSaveDialog(false);
-        chooser.fileNameTextBox().setText(dir.resolve("picture.png").toString());
-        chooser.approve();
+        approve(chooser, dir.resolve("picture.png"));
         JOptionPaneFixture ask = JOptionPaneFinder.findOptionPane().using(robot);
         ask.requireWarningMessage().requireMessage("picture.png already exists.\nDo you want to replace it?");
-        ask.noButton().click();
-        awaitNoDialog();
+        answer("No");
         assertThat(Files.readAllBytes(png)).containsExactly(1, 2, 3);
 
         chooser = openSaveDialog(false);
-        chooser.fileNameTextBox().setText(dir.resolve("picture.png").toString());
-        chooser.approve();
-        JOptionPaneFinder.findOptionPane().using(robot).yesButton().click();
+        approve(chooser, dir.resolve("picture.png"));
+        answer("Yes");
         await("the PNG to be replaced", () -> sizeOf(png) > 3, RENDER_TIMEOUT);
         assertSameImage(read(png), fb);
     }
@@ -75,7 +70,8 @@ class WindowSaveImageTest extends WindowTestSupport {
             window.button("tool.menu.saveImage").click();
         }
         // names are typed as absolute paths: the chooser changes folders asynchronously
-        return JFileChooserFinder.findFileChooser("saveImageChooser").using(robot);
+        JFileChooserFixture chooser = JFileChooserFinder.findFileChooser("saveImageChooser").using(robot);
+        return chooser;
     }
 
     private static void selectFilter(JFileChooserFixture chooser, String name) {

@@ -145,6 +145,33 @@ abstract class WindowTestSupport {
         }
     }
 
+    /**
+     * Answers the option pane showing with its button {@code text}, and waits for it to close.
+     * The button is pressed on the event thread: without a window manager a dialog just shown
+     * may still be moving on the screen, and a robot's click there can miss it.
+     */
+    void answer(String text) {
+        org.assertj.swing.fixture.JButtonFixture button =
+                org.assertj.swing.finder.JOptionPaneFinder.findOptionPane().using(robot).buttonWithText(text);
+        run(() -> button.target().doClick());
+        awaitNoDialog();
+    }
+
+    /**
+     * Presses a button of a dialog on the event thread, as a click would (same listeners). Robot
+     * clicks into a dialog just shown are unreliable without a window manager: the dialog may
+     * still be moving, or take the first click to become active.
+     */
+    static void press(javax.swing.AbstractButton b) {
+        run(b::doClick);
+    }
+
+    /** Approves a file chooser with the name {@code path} typed in its name field. */
+    static void approve(org.assertj.swing.fixture.JFileChooserFixture chooser, Path path) {
+        chooser.fileNameTextBox().setText(path.toString());
+        press(chooser.approveButton().target());
+    }
+
     /** Waits until no dialog is showing (one that was just closed may still be on screen). */
     void awaitNoDialog() {
         await("the dialog to close", () -> edt(() -> java.util.Arrays.stream(java.awt.Window.getWindows())
@@ -171,10 +198,18 @@ abstract class WindowTestSupport {
 
     /** Waits for a render other than {@code previous} to be shown and to end; returns it. */
     Rendering awaitRenderAfter(Rendering previous) {
-        await("a new render to finish", () -> edt(() -> {
-            Rendering r = frame.shown();
-            return r != null && r != previous && r.finished();
-        }), RENDER_TIMEOUT);
+        try {
+            await("a new render to finish", () -> edt(() -> {
+                Rendering r = frame.shown();
+                return r != null && r != previous && r.finished();
+            }), RENDER_TIMEOUT);
+        } catch (RuntimeException | Error e) {
+            throw new AssertionError("no new render; the window's status: '"
+                    + edt(() -> frame.status().message.getText()) + "', file " + edt(frame::file) + ", dialogs "
+                    + edt(() -> java.util.Arrays.stream(java.awt.Window.getWindows())
+                            .filter(w -> w instanceof java.awt.Dialog d && d.isShowing())
+                            .map(w -> ((java.awt.Dialog) w).getTitle()).toList()), e);
+        }
         return edt(frame::shown);
     }
 
