@@ -25,13 +25,18 @@ import raytracer.geometry.Watertight;
  * can hand out pairs of slots from several threads at once. Per node: its box as six floats
  * (rounded outward from the doubles of the geometry, so a float box always contains the exact
  * one) and two ints: the first child (interior) or first entry (leaf), and the entry count
- * ({@code 0} for an interior node). Entries are (shape, primitive) pairs in leaf order.
+ * ({@code 0} for an interior node). Entries are (shape, primitive) pairs in leaf order; for a
+ * mesh triangle the entry also has a copy of its nine vertex coordinates, so that a leaf reads
+ * its triangles in sequence (72 bytes a triangle: see docs/performance.md for what it buys).
  *
  * <h2>Build</h2>
  * Top-down, with the surface area heuristic evaluated over {@value #BINS} bins of the centroids
- * along the axis where they spread most (Wald 2007). A node becomes a leaf when no split is
- * cheaper than testing its entries, up to {@value #MAX_LEAF} of them. Subtrees above a few
- * thousand entries are built in parallel on the common fork-join pool.
+ * along the axis where they spread most (Wald 2007); nodes of more than {@value #SAMPLE_ABOVE}
+ * entries choose their split on an even sample of them. A node becomes a leaf when no split is
+ * cheaper than testing its entries, up to {@value #MAX_LEAF} of them. Subtrees above
+ * {@value #PARALLEL_MIN} entries are built in parallel on the common fork-join pool, each task
+ * taking node slots from a shared counter in blocks (so a few slots at the ends of blocks stay
+ * unused).
  *
  * <h2>Traversal</h2>
  * At an interior node both children's boxes are tested and the nearer one (by entry distance) is
@@ -41,8 +46,10 @@ import raytracer.geometry.Watertight;
  * rounding never makes a ray miss a box it enters.
  *
  * <h2>Same answer as the plain list</h2>
- * Every primitive test is the shape's own {@link Shape#intersect}, with the same arguments as
- * {@link raytracer.geometry.ShapeList} would give it, so distances agree bit for bit. Where two
+ * Every primitive test is the shape's own {@link Shape#intersect} with the arguments that
+ * {@link raytracer.geometry.ShapeList} would give it, or, for a mesh triangle, the
+ * {@link Watertight#intersect} that the mesh's own method calls, on the same coordinates: so
+ * distances agree bit for bit. Where two
  * primitives are hit at exactly the same distance, the list keeps the first in (shape, primitive)
  * order; so does this hierarchy, by comparing those indices on ties. Hence {@link #closestHit}
  * returns exactly what the plain list returns.
@@ -699,30 +706,38 @@ public final class Bvh implements Intersector {
         }
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
         boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
-        if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, lim) == Double.POSITIVE_INFINITY) {
-            return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
-        }
         Stack st = STACK.get().ensure(depth);
         int[] stack = st.node;
         double[] entry = st.entry;
         float[] nd = nodes;
-        int sp = 0;
-        int node = 0;
-        while (true) {
-            int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
-            int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
-            if (c > 0) {
-                for (int i = l; i < l + c; i++) {
-                    int s = entryShape[i], p = entryPrimitive[i];
-                    double t = meshes[s] != null ? triangle(ray, lim, i) : shapes[s].intersect(ray, lim, p);
-                    if (t < best || (t == best && bestShape >= 0 && (s < bestShape || (s == bestShape && p < bestPrim)))) {
-                        best = t;
-                        lim = Math.nextUp(t);
-                        bestShape = s;
-                        bestPrim = p;
+        // The root goes on the stack like any other node, so that a ray missing the whole tree
+        // takes the same path as one whose last pushed node lies beyond its hit: one branch,
+        // which the JIT sees taken both ways from the first rays on.
+        stack[0] = 0;
+        entry[0] = enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
+        int sp = 1;
+        while (sp > 0) {
+            // Pop the next node that the ray still enters before the nearest hit.
+            int node = stack[--sp];
+            if (!(entry[sp] < lim)) {
+                continue;
+            }
+            while (true) {
+                int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
+                int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
+                if (c > 0) {
+                    for (int i = l; i < l + c; i++) {
+                        int s = entryShape[i], p = entryPrimitive[i];
+                        double t = meshes[s] != null ? triangle(ray, lim, i) : shapes[s].intersect(ray, lim, p);
+                        if (t < best || (t == best && bestShape >= 0 && (s < bestShape || (s == bestShape && p < bestPrim)))) {
+                            best = t;
+                            lim = Math.nextUp(t);
+                            bestShape = s;
+                            bestPrim = p;
+                        }
                     }
+                    break;
                 }
-            } else {
                 double tl = enter(l, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
                 double tr = enter(l + 1, ox, oy, oz, ix, iy, iz, px, py, pz, lim);
                 if (tl != Double.POSITIVE_INFINITY) {
@@ -740,20 +755,14 @@ public final class Bvh implements Intersector {
                     } else {
                         node = l;
                     }
-                    continue;
                 } else if (tr != Double.POSITIVE_INFINITY) {
                     node = l + 1;
-                    continue;
+                } else {
+                    break;
                 }
             }
-            // Pop the next node that the ray still enters before the nearest hit.
-            do {
-                if (sp == 0) {
-                    return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
-                }
-                node = stack[--sp];
-            } while (!(entry[sp] < lim));
         }
+        return bestShape < 0 ? null : new Hit(best, bestShape, bestPrim);
     }
 
     @Override
@@ -768,25 +777,29 @@ public final class Bvh implements Intersector {
         }
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
         boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
+        int[] stack = STACK.get().ensure(depth).node;
+        float[] nd = nodes;
+        // As in closestHit, the root is the first node popped; nodes are pushed only when entered.
         if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) == Double.POSITIVE_INFINITY) {
             return false;
         }
-        int[] stack = STACK.get().ensure(depth).node;
-        float[] nd = nodes;
-        int sp = 0;
-        int node = 0;
-        while (true) {
-            int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
-            int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
-            if (c > 0) {
-                for (int i = l; i < l + c; i++) {
-                    int s = entryShape[i];
-                    double t = meshes[s] != null ? triangle(ray, tMax, i) : shapes[s].intersect(ray, tMax, entryPrimitive[i]);
-                    if (t < tMax) {
-                        return true;
+        stack[0] = 0;
+        int sp = 1;
+        while (sp > 0) {
+            int node = stack[--sp];
+            while (true) {
+                int c = Float.floatToRawIntBits(nd[NODE * node + 7]);
+                int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
+                if (c > 0) {
+                    for (int i = l; i < l + c; i++) {
+                        int s = entryShape[i];
+                        double t = meshes[s] != null ? triangle(ray, tMax, i) : shapes[s].intersect(ray, tMax, entryPrimitive[i]);
+                        if (t < tMax) {
+                            return true;
+                        }
                     }
+                    break;
                 }
-            } else {
                 boolean hl = enter(l, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) != Double.POSITIVE_INFINITY;
                 boolean hr = enter(l + 1, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) != Double.POSITIVE_INFINITY;
                 if (hl) {
@@ -794,22 +807,19 @@ public final class Bvh implements Intersector {
                         stack[sp++] = l + 1;
                     }
                     node = l;
-                    continue;
                 } else if (hr) {
                     node = l + 1;
-                    continue;
+                } else {
+                    break;
                 }
             }
-            if (sp == 0) {
-                return false;
-            }
-            node = stack[--sp];
         }
+        return false;
     }
 
     // ---------------------------------------------------------------- figures
 
-    /** Number of nodes, interior and leaves. */
+    /** Number of node slots used, interior nodes and leaves (and the few left unused at the ends of blocks). */
     public int nodeCount() {
         return nodeCount;
     }
