@@ -90,6 +90,26 @@ class ShadingTraceTest {
         assertThat(trace.sum()).isEqualTo(trace.color());
     }
 
+    /** Why a path ends: the depth bound, a material that does not reflect, the cutoff. */
+    @Test
+    void eachBounceSaysWhatFollowsIt() {
+        Scene s = headOn();
+        Ray down = new Ray(new Vec3(0, 0, 5), Vec3.Z.negate());
+        ShadingTrace full = new Tracer(new PreparedScene(s)).explain(down);
+        assertThat(full.bounces()).extracting(Bounce::end)
+                .containsExactly(ShadingTrace.End.REFLECTED, ShadingTrace.End.MISSED);
+
+        ShadingTrace bounded = new Tracer(new PreparedScene(s.withSettings(s.settings().withDepth(0)))).explain(down);
+        assertThat(bounded.bounces()).extracting(Bounce::end).containsExactly(ShadingTrace.End.DEPTH_BOUND);
+        assertThat(bounded.color()).isEqualTo(bounded.sum());
+
+        // ks C = (0.5, 0.25, 0.125): a cutoff weight of 0.6 stops the path before its reflection
+        Scene cut = s.withSettings(s.settings().withCutoff(raytracer.scene.Cutoff.weight(0.6)));
+        ShadingTrace stopped = new Tracer(new PreparedScene(cut)).explain(down);
+        assertThat(stopped.bounces()).extracting(Bounce::end).containsExactly(ShadingTrace.End.CUTOFF);
+        assertRgb(stopped.color(), 1.1, 0.55, 0.275); // the reflection saw black anyway
+    }
+
     @Test
     void blackMaterialTestsNoLight() {
         Material black = new Material(Rgb.BLACK, 1, 0, 1);
@@ -103,6 +123,7 @@ class ShadingTraceTest {
         assertThat(trace.bounces().get(0).lights()).extracting(LightTerm::visibility)
                 .containsExactly(Visibility.NO_RESPONSE);
         assertThat(trace.bounces().get(0).reflected()).isFalse();
+        assertThat(trace.bounces().get(0).end()).isEqualTo(ShadingTrace.End.NOT_REFLECTIVE);
         assertThat(trace.color()).isEqualTo(Rgb.BLACK);
         assertThat(tracer.rays()).isEqualTo(1);
     }

@@ -71,6 +71,14 @@ abstract class WindowTestSupport {
     MainFrame frame;
     Preferences prefs;
 
+    /** Fails a test in which Swing components are painted or changed off the event thread. */
+    @org.junit.jupiter.api.BeforeAll
+    static void checkThreads() {
+        if (!GraphicsEnvironment.isHeadless()) {
+            org.assertj.swing.edt.FailOnThreadViolationRepaintManager.install();
+        }
+    }
+
     @BeforeEach
     void openWindow() {
         assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
