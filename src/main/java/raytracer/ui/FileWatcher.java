@@ -63,10 +63,6 @@ final class FileWatcher implements AutoCloseable {
         }
     }
 
-    Path watched() {
-        return file;
-    }
-
     private void loop(WatchService ws, Path name) {
         try {
             while (true) {

@@ -10,7 +10,6 @@ import java.util.List;
 import javax.swing.JPanel;
 import javax.swing.event.DocumentEvent;
 import javax.swing.event.DocumentListener;
-import javax.swing.text.BadLocationException;
 import javax.swing.text.Element;
 import org.fife.ui.rsyntaxtextarea.AbstractTokenMakerFactory;
 import org.fife.ui.rsyntaxtextarea.ErrorStrip;
@@ -226,17 +225,6 @@ final class SceneEditor extends JPanel {
             }
             notices.forEach(result::addNotice);
             return result;
-        }
-    }
-
-    /** The text of 1-based line {@code line} (for tests and messages). */
-    String lineText(int line) {
-        Element root = area.getDocument().getDefaultRootElement();
-        Element e = root.getElement(line - 1);
-        try {
-            return area.getText(e.getStartOffset(), e.getEndOffset() - 1 - e.getStartOffset());
-        } catch (BadLocationException ex) {
-            return "";
         }
     }
 }
