@@ -962,8 +962,9 @@ final class MainFrame extends JFrame implements RenderController.Events {
         JOptionPane.showMessageDialog(this, text, "About " + APP_NAME, JOptionPane.PLAIN_MESSAGE);
     }
 
+    /** An error dialog whose message repeats its title, which some desktops do not show. */
     private void error(String title, String detail) {
-        JOptionPane.showMessageDialog(this, detail, title, JOptionPane.ERROR_MESSAGE);
+        JOptionPane.showMessageDialog(this, title + "\n" + detail, title, JOptionPane.ERROR_MESSAGE);
     }
 
     // ------------------------------------------------------------------------ for the tests
