@@ -105,6 +105,15 @@ final class MainFrame extends JFrame implements RenderController.Events {
     private final JSplitPane sideSplit;
     private final JMenu recentMenu = new JMenu("Open Recent");
     private final Timer frameTimer = new Timer(FRAME_MILLIS, e -> frame());
+    /** Checks the text for errors once typing pauses for this long. */
+    static final int CHECK_DELAY_MILLIS = 600;
+    private final Timer checkTimer = new Timer(CHECK_DELAY_MILLIS, e -> checkNow());
+    private final ExecutorService checker = Executors.newSingleThreadExecutor(r -> {
+        Thread t = new Thread(r, "scene-checker");
+        t.setDaemon(true);
+        return t;
+    });
+    private long checkGeneration;
     private long lastStatusNanos;
 
     /** The file in the editor, or null for the bundled default scene before it is saved. */
@@ -187,6 +196,22 @@ final class MainFrame extends JFrame implements RenderController.Events {
         view.setEmptyText("Open a scene (Ctrl+O), or drop a scene file here");
 
         editor.onDirtyChange(this::updateTitle);
+        checkTimer.setRepeats(false);
+        editor.textArea().getDocument().addDocumentListener(new javax.swing.event.DocumentListener() {
+            @Override
+            public void insertUpdate(javax.swing.event.DocumentEvent e) {
+                checkTimer.restart();
+            }
+
+            @Override
+            public void removeUpdate(javax.swing.event.DocumentEvent e) {
+                checkTimer.restart();
+            }
+
+            @Override
+            public void changedUpdate(javax.swing.event.DocumentEvent e) {
+            }
+        });
         editor.textArea().addCaretListener(e -> showCaret());
         problems.onSelect(err -> editor.goTo(err.line(), err.column(), err.length()));
 
@@ -617,6 +642,41 @@ final class MainFrame extends JFrame implements RenderController.Events {
         }
     }
 
+    /**
+     * Parses the editor's text on a background thread, without rendering it, and shows its errors
+     * (or clears them) if the text has not changed meanwhile.
+     */
+    private void checkNow() {
+        String text = editor.text();
+        String name = errorFileName;
+        Path base = file != null ? file.toAbsolutePath().getParent() : Path.of("").toAbsolutePath();
+        long id = ++checkGeneration;
+        checker.execute(() -> {
+            List<SceneError> errors;
+            try {
+                options.compiler().compile(text, name, base);
+                errors = List.of();
+            } catch (raytracer.lang.SceneException e) {
+                errors = e.errors();
+            } catch (RuntimeException e) {
+                return; // reported when the scene is rendered
+            }
+            List<SceneError> found = errors;
+            SwingUtilities.invokeLater(() -> {
+                if (id == checkGeneration && text.equals(editor.text()) && name.equals(errorFileName)) {
+                    showErrors(found);
+                }
+            });
+        });
+    }
+
+    /** Lists {@code errors} and marks those of the editor's file in it (an empty list clears them). */
+    private void showErrors(List<SceneError> errors) {
+        problems.show(errors);
+        editor.showErrors(errors.stream().filter(e -> e.file().equals(errorFileName)).toList());
+        bottomTabs.setTitleAt(0, errors.isEmpty() ? "Problems" : "Problems (" + errors.size() + ")");
+    }
+
     private void cancel() {
         controller.cancel();
         if (shown != null && !shown.finished()) {
@@ -633,10 +693,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (request != latestRequest) {
             return;
         }
-        problems.show(errors);
-        editor.showErrors(errors.stream().filter(e -> e.file().equals(errorFileName)).toList());
+        showErrors(errors);
         bottomTabs.setSelectedComponent(problems);
-        bottomTabs.setTitleAt(0, "Problems (" + errors.size() + ")");
         renderIdle();
         status.message.setText(errors.size() + (errors.size() == 1 ? " error" : " errors")
                 + " in the scene" + (shown != null ? ": the last image is kept" : ""));
@@ -662,9 +720,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
 
     @Override
     public void renderStarted(long request, Rendering r) {
-        problems.show(List.of());
-        bottomTabs.setTitleAt(0, "Problems");
-        editor.showErrors(List.of());
+        showErrors(List.of());
         shown = r;
         view.show(r.image, r::activeTiles, r.overPrevious);
         view.setProgressive(true);
@@ -909,6 +965,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     /** Stops everything and closes the window without asking (also for tests). */
     void close() {
         frameTimer.stop();
+        checkTimer.stop();
+        checker.shutdownNow();
         controller.shutdown();
         watcher.close();
         inspectorThread.shutdownNow();
@@ -987,6 +1045,10 @@ final class MainFrame extends JFrame implements RenderController.Events {
 
     StatusBar status() {
         return status;
+    }
+
+    String bottomTabTitle() {
+        return bottomTabs.getTitleAt(0);
     }
 
     /** The render shown, or null. */

@@ -69,6 +69,25 @@ class WindowErrorsTest extends WindowTestSupport {
     }
 
     @Test
+    void errorsAreFoundAsOneTypesWithoutRendering() throws Exception {
+        Rendering good = openAndRender(scene("typed.scene", HEAD_ON));
+
+        run(() -> frame.editor().textArea().setText(BROKEN));
+        await("the errors of the text typed", () -> edt(() -> frame.problems().count()) == 2, RENDER_TIMEOUT);
+        await("their marks", () -> edt(() -> frame.editor().errorNotices().size()) == 2, RENDER_TIMEOUT);
+        assertThat(edt(() -> frame.problems().errorList().getModel().getElementAt(0).line())).isEqualTo(7);
+        assertThat(edt(() -> frame.bottomTabTitle())).isEqualTo("Problems (2)");
+
+        run(() -> frame.editor().textArea().setText(HEAD_ON.replace("radius 1", "radius 0.9")));
+        await("the errors to go", () -> edt(() -> frame.problems().count()) == 0, RENDER_TIMEOUT);
+        await("the marks to go", () -> edt(() -> frame.editor().errorNotices().isEmpty()), RENDER_TIMEOUT);
+        // checking is not rendering: the image is still the first one, and nothing renders
+        assertThat(edt(frame::shown)).isSameAs(good);
+        assertThat(edt(() -> frame.renderAction.isEnabled())).isTrue();
+        assertThat(edt(() -> frame.cancelAction.isEnabled())).isFalse();
+    }
+
+    @Test
     void sceneWithErrorsAsFirstSceneShowsNoImage() throws Exception {
         Path p = scene("broken.scene", BROKEN);
         open(p);
