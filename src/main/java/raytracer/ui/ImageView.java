@@ -188,6 +188,17 @@ final class ImageView extends JComponent {
         return image;
     }
 
+    /** Lets go of the image and its copy in display memory (the window is closing). */
+    void release() {
+        image = null;
+        activeTiles = List::of;
+        if (cache != null) {
+            cache.flush();
+            cache = null;
+        }
+        cacheStale = true;
+    }
+
     /**
      * While a render is in progress the image is scaled with nearest neighbour, cheap for the
      * display (the X server of a virtual display scales in software, on the same cores as the

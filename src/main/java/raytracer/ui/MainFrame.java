@@ -123,8 +123,6 @@ final class MainFrame extends JFrame implements RenderController.Events {
     private long latestRequest;
     /** The render shown, or null before the first one starts. */
     private Rendering shown;
-    /** The last render that completed, whose image a failed scene leaves on screen. */
-    private Rendering lastGood;
     private Point inspected;
     private Path lastImagePath;
 
@@ -751,7 +749,6 @@ final class MainFrame extends JFrame implements RenderController.Events {
         cancelAction.setEnabled(controller.busy());
         switch (s.outcome()) {
             case COMPLETED -> {
-                lastGood = r;
                 status.progress.setValue(status.progress.getMaximum());
                 status.progress.setString("100 %");
                 status.message.setText(String.format(Locale.ROOT,
@@ -970,6 +967,10 @@ final class MainFrame extends JFrame implements RenderController.Events {
         controller.shutdown();
         watcher.close();
         inspectorThread.shutdownNow();
+        // a closed frame can stay reachable (from Swing's static state) for a while: keep its
+        // images and framebuffers from staying with it
+        view.release();
+        shown = null;
         dispose();
     }
 
