@@ -1,16 +1,23 @@
 package raytracer.image;
 
 import java.awt.image.BufferedImage;
+import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.nio.file.attribute.PosixFilePermission;
+import java.nio.file.attribute.PosixFilePermissions;
 import java.util.Iterator;
+import java.util.Set;
+import javax.imageio.IIOImage;
 import javax.imageio.ImageIO;
+import javax.imageio.ImageWriteParam;
 import javax.imageio.ImageWriter;
 import javax.imageio.stream.ImageOutputStream;
+import javax.imageio.stream.MemoryCacheImageOutputStream;
 import raytracer.render.Framebuffer;
 
 /**
@@ -48,6 +55,15 @@ public final class ImageFiles {
     }
 
     public static void write(BufferedImage image, Path target, ImageFormat format) throws IOException {
+        writeAtomically(target, file -> encode(image, file, format));
+    }
+
+    /** Writes a file's bytes; {@link #writeAtomically} makes them durable. */
+    private interface Encoding {
+        void writeTo(Path file) throws IOException;
+    }
+
+    private static void writeAtomically(Path target, Encoding encoding) throws IOException {
         Path absolute = target.toAbsolutePath();
         Path dir = absolute.getParent();
         if (dir == null || !Files.isDirectory(dir)) {
@@ -59,7 +75,12 @@ public final class ImageFiles {
         Path tmp = Files.createTempFile(dir, "." + absolute.getFileName() + ".", ".part");
         boolean moved = false;
         try {
-            encode(image, tmp, format);
+            encoding.writeTo(tmp);
+            givePermissions(tmp, absolute);
+            // Make the bytes durable before the rename makes them visible.
+            try (var channel = java.nio.channels.FileChannel.open(tmp, java.nio.file.StandardOpenOption.WRITE)) {
+                channel.force(true);
+            }
             try {
                 Files.move(tmp, absolute, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
             } catch (AtomicMoveNotSupportedException e) {
@@ -73,24 +94,48 @@ public final class ImageFiles {
         }
     }
 
+    /**
+     * A temporary file is private to its owner (rw-------); the image takes the permissions of
+     * the file it replaces, or those of an ordinary new file (rw-r--r--), so that a render is as
+     * readable as any file the user writes.
+     */
+    private static void givePermissions(Path tmp, Path target) throws IOException {
+        try {
+            Set<PosixFilePermission> perms = Files.exists(target)
+                    ? Files.getPosixFilePermissions(target)
+                    : PosixFilePermissions.fromString("rw-r--r--");
+            Files.setPosixFilePermissions(tmp, perms);
+        } catch (UnsupportedOperationException e) {
+            // Not a POSIX file system: the temporary file already has the folder's default access.
+        }
+    }
+
+    /** ImageIO's PNG quality: 1 is the fastest deflate level, 0 the smallest file. */
+    private static final float PNG_COMPRESSION_QUALITY = 0.75f;
+
     private static void encode(BufferedImage image, Path file, ImageFormat format) throws IOException {
         Iterator<ImageWriter> writers = ImageIO.getImageWritersByFormatName(format.imageIoName());
         if (!writers.hasNext()) {
             throw new IOException("no ImageIO writer for " + format.extension() + " is installed");
         }
         ImageWriter writer = writers.next();
-        try (OutputStream out = Files.newOutputStream(file);
-             ImageOutputStream stream = ImageIO.createImageOutputStream(out)) {
+        // The stream buffers in memory: ImageIO.createImageOutputStream would, by default, cache
+        // the whole image in a temporary file of its own before copying it to ours.
+        try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file), 1 << 16);
+             ImageOutputStream stream = new MemoryCacheImageOutputStream(out)) {
             writer.setOutput(stream);
-            writer.write(image);
+            ImageWriteParam param = writer.getDefaultWriteParam();
+            if (format == ImageFormat.PNG && param.canWriteCompressed()) {
+                // Deflate at a low level: about twice as fast as the default, files a few percent
+                // larger; PNG is lossless whatever the level.
+                param.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
+                param.setCompressionQuality(PNG_COMPRESSION_QUALITY);
+            }
+            writer.write(null, new IIOImage(image, null, null), param);
             stream.flush();
             out.flush();
         } finally {
             writer.dispose();
-        }
-        // Make the bytes durable before the rename makes them visible.
-        try (var channel = java.nio.channels.FileChannel.open(file, java.nio.file.StandardOpenOption.WRITE)) {
-            channel.force(true);
         }
     }
 }
