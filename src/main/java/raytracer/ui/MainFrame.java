@@ -121,6 +121,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     private String errorFileName = DEFAULT_SCENE_NAME;
     private WindowSettings settings;
     private long latestRequest;
+    /** The latest request whose outcome (errors, a problem) the status bar shows. */
+    private long reportedRequest;
     /** The render shown, or null before the first one starts. */
     private Rendering shown;
     private Point inspected;
@@ -691,6 +693,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (request != latestRequest) {
             return;
         }
+        reportedRequest = request;
         showErrors(errors);
         bottomTabs.setSelectedComponent(problems);
         renderIdle();
@@ -703,6 +706,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (request != latestRequest) {
             return;
         }
+        reportedRequest = request;
         renderIdle();
         status.message.setText(message);
     }
@@ -759,9 +763,17 @@ final class MainFrame extends JFrame implements RenderController.Events {
                     inspect(inspected.x, inspected.y);
                 }
             }
-            case CANCELLED -> status.message.setText(String.format(Locale.ROOT,
-                    "Cancelled at %d %% after %s (%d of %d tiles)", percent(s.tilesDone(), s.tilesTotal()),
-                    seconds(s.nanos()), s.tilesDone(), s.tilesTotal()));
+            case CANCELLED -> {
+                if (reportedRequest == latestRequest) {
+                    // cancelled for a request whose errors the status bar already shows
+                    status.progress.setValue(0);
+                    status.progress.setString("");
+                    return;
+                }
+                status.message.setText(String.format(Locale.ROOT,
+                        "Cancelled at %d %% after %s (%d of %d tiles)", percent(s.tilesDone(), s.tilesTotal()),
+                        seconds(s.nanos()), s.tilesDone(), s.tilesTotal()));
+            }
             case FAILED -> {
                 status.message.setText("The render failed");
                 CompletableFuture.runAsync(() -> {
