@@ -105,6 +105,15 @@ final class MainFrame extends JFrame implements RenderController.Events {
     private final JSplitPane sideSplit;
     private final JMenu recentMenu = new JMenu("Open Recent");
     private final Timer frameTimer = new Timer(FRAME_MILLIS, e -> frame());
+    /** Checks the text for errors once typing pauses for this long. */
+    static final int CHECK_DELAY_MILLIS = 600;
+    private final Timer checkTimer = new Timer(CHECK_DELAY_MILLIS, e -> checkNow());
+    private final ExecutorService checker = Executors.newSingleThreadExecutor(r -> {
+        Thread t = new Thread(r, "scene-checker");
+        t.setDaemon(true);
+        return t;
+    });
+    private long checkGeneration;
     private long lastStatusNanos;
 
     /** The file in the editor, or null for the bundled default scene before it is saved. */
@@ -112,10 +121,10 @@ final class MainFrame extends JFrame implements RenderController.Events {
     private String errorFileName = DEFAULT_SCENE_NAME;
     private WindowSettings settings;
     private long latestRequest;
+    /** The latest request whose outcome (errors, a problem) the status bar shows. */
+    private long reportedRequest;
     /** The render shown, or null before the first one starts. */
     private Rendering shown;
-    /** The last render that completed, whose image a failed scene leaves on screen. */
-    private Rendering lastGood;
     private Point inspected;
     private Path lastImagePath;
 
@@ -187,6 +196,22 @@ final class MainFrame extends JFrame implements RenderController.Events {
         view.setEmptyText("Open a scene (Ctrl+O), or drop a scene file here");
 
         editor.onDirtyChange(this::updateTitle);
+        checkTimer.setRepeats(false);
+        editor.textArea().getDocument().addDocumentListener(new javax.swing.event.DocumentListener() {
+            @Override
+            public void insertUpdate(javax.swing.event.DocumentEvent e) {
+                checkTimer.restart();
+            }
+
+            @Override
+            public void removeUpdate(javax.swing.event.DocumentEvent e) {
+                checkTimer.restart();
+            }
+
+            @Override
+            public void changedUpdate(javax.swing.event.DocumentEvent e) {
+            }
+        });
         editor.textArea().addCaretListener(e -> showCaret());
         problems.onSelect(err -> editor.goTo(err.line(), err.column(), err.length()));
 
@@ -617,6 +642,41 @@ final class MainFrame extends JFrame implements RenderController.Events {
         }
     }
 
+    /**
+     * Parses the editor's text on a background thread, without rendering it, and shows its errors
+     * (or clears them) if the text has not changed meanwhile.
+     */
+    private void checkNow() {
+        String text = editor.text();
+        String name = errorFileName;
+        Path base = file != null ? file.toAbsolutePath().getParent() : Path.of("").toAbsolutePath();
+        long id = ++checkGeneration;
+        checker.execute(() -> {
+            List<SceneError> errors;
+            try {
+                options.compiler().compile(text, name, base);
+                errors = List.of();
+            } catch (raytracer.lang.SceneException e) {
+                errors = e.errors();
+            } catch (RuntimeException e) {
+                return; // reported when the scene is rendered
+            }
+            List<SceneError> found = errors;
+            SwingUtilities.invokeLater(() -> {
+                if (id == checkGeneration && text.equals(editor.text()) && name.equals(errorFileName)) {
+                    showErrors(found);
+                }
+            });
+        });
+    }
+
+    /** Lists {@code errors} and marks those of the editor's file in it (an empty list clears them). */
+    private void showErrors(List<SceneError> errors) {
+        problems.show(errors);
+        editor.showErrors(errors.stream().filter(e -> e.file().equals(errorFileName)).toList());
+        bottomTabs.setTitleAt(0, errors.isEmpty() ? "Problems" : "Problems (" + errors.size() + ")");
+    }
+
     private void cancel() {
         controller.cancel();
         if (shown != null && !shown.finished()) {
@@ -633,10 +693,9 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (request != latestRequest) {
             return;
         }
-        problems.show(errors);
-        editor.showErrors(errors.stream().filter(e -> e.file().equals(errorFileName)).toList());
+        reportedRequest = request;
+        showErrors(errors);
         bottomTabs.setSelectedComponent(problems);
-        bottomTabs.setTitleAt(0, "Problems (" + errors.size() + ")");
         renderIdle();
         status.message.setText(errors.size() + (errors.size() == 1 ? " error" : " errors")
                 + " in the scene" + (shown != null ? ": the last image is kept" : ""));
@@ -647,6 +706,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (request != latestRequest) {
             return;
         }
+        reportedRequest = request;
         renderIdle();
         status.message.setText(message);
     }
@@ -662,11 +722,10 @@ final class MainFrame extends JFrame implements RenderController.Events {
 
     @Override
     public void renderStarted(long request, Rendering r) {
-        problems.show(List.of());
-        bottomTabs.setTitleAt(0, "Problems");
-        editor.showErrors(List.of());
+        showErrors(List.of());
         shown = r;
         view.show(r.image, r::activeTiles, r.overPrevious);
+        view.setProgressive(true);
         if (inspected != null && (inspected.x >= r.image.getWidth() || inspected.y >= r.image.getHeight())) {
             inspected = null;
             view.setInspected(null);
@@ -689,11 +748,11 @@ final class MainFrame extends JFrame implements RenderController.Events {
         }
         frame();
         frameTimer.stop();
+        view.setProgressive(false);
         RenderStats s = r.stats();
         cancelAction.setEnabled(controller.busy());
         switch (s.outcome()) {
             case COMPLETED -> {
-                lastGood = r;
                 status.progress.setValue(status.progress.getMaximum());
                 status.progress.setString("100 %");
                 status.message.setText(String.format(Locale.ROOT,
@@ -704,9 +763,17 @@ final class MainFrame extends JFrame implements RenderController.Events {
                     inspect(inspected.x, inspected.y);
                 }
             }
-            case CANCELLED -> status.message.setText(String.format(Locale.ROOT,
-                    "Cancelled at %d %% after %s (%d of %d tiles)", percent(s.tilesDone(), s.tilesTotal()),
-                    seconds(s.nanos()), s.tilesDone(), s.tilesTotal()));
+            case CANCELLED -> {
+                if (reportedRequest == latestRequest) {
+                    // cancelled for a request whose errors the status bar already shows
+                    status.progress.setValue(0);
+                    status.progress.setString("");
+                    return;
+                }
+                status.message.setText(String.format(Locale.ROOT,
+                        "Cancelled at %d %% after %s (%d of %d tiles)", percent(s.tilesDone(), s.tilesTotal()),
+                        seconds(s.nanos()), s.tilesDone(), s.tilesTotal()));
+            }
             case FAILED -> {
                 status.message.setText("The render failed");
                 CompletableFuture.runAsync(() -> {
@@ -907,9 +974,15 @@ final class MainFrame extends JFrame implements RenderController.Events {
     /** Stops everything and closes the window without asking (also for tests). */
     void close() {
         frameTimer.stop();
+        checkTimer.stop();
+        checker.shutdownNow();
         controller.shutdown();
         watcher.close();
         inspectorThread.shutdownNow();
+        // a closed frame can stay reachable (from Swing's static state) for a while: keep its
+        // images and framebuffers from staying with it
+        view.release();
+        shown = null;
         dispose();
     }
 
@@ -960,8 +1033,9 @@ final class MainFrame extends JFrame implements RenderController.Events {
         JOptionPane.showMessageDialog(this, text, "About " + APP_NAME, JOptionPane.PLAIN_MESSAGE);
     }
 
+    /** An error dialog whose message repeats its title, which some desktops do not show. */
     private void error(String title, String detail) {
-        JOptionPane.showMessageDialog(this, detail, title, JOptionPane.ERROR_MESSAGE);
+        JOptionPane.showMessageDialog(this, title + "\n" + detail, title, JOptionPane.ERROR_MESSAGE);
     }
 
     // ------------------------------------------------------------------------ for the tests
@@ -984,6 +1058,10 @@ final class MainFrame extends JFrame implements RenderController.Events {
 
     StatusBar status() {
         return status;
+    }
+
+    String bottomTabTitle() {
+        return bottomTabs.getTitleAt(0);
     }
 
     /** The render shown, or null. */

@@ -33,9 +33,9 @@ class WindowFilesTest extends WindowTestSupport {
         shortcut(KeyEvent.VK_O);
         JFileChooserFixture chooser = JFileChooserFinder.findFileChooser("openChooser").using(robot);
         assertThat(edt(() -> chooser.target().getFileFilter().getDescription())).isEqualTo("Scene files (*.scene)");
-        chooser.setCurrentDirectory(dir.toFile());
-        chooser.fileNameTextBox().setText("a.scene");
-        chooser.approve();
+        // an absolute path: the chooser changes folders asynchronously, a bare name could resolve
+        // against the folder it showed before
+        approve(chooser, a);
         Rendering ra = awaitRenderAfter(before);
         assertThat(ra.image.getWidth()).isEqualTo(20);
         assertThat(edt(frame::file)).isEqualTo(a);
@@ -118,12 +118,11 @@ class WindowFilesTest extends WindowTestSupport {
         robot.pressAndReleaseKey(KeyEvent.VK_F5);
         JOptionPaneFixture ask = JOptionPaneFinder.findOptionPane().using(robot);
         ask.requireTitle("Unsaved Changes");
-        ask.buttonWithText("Cancel").click();
+        answer("Cancel");
         assertThat(edt(() -> frame.editor().text())).startsWith("// an edit");
 
-        focusView();
-        robot.pressAndReleaseKey(KeyEvent.VK_F5);
-        JOptionPaneFinder.findOptionPane().using(robot).buttonWithText("Discard").click();
+        window.button("tool.menu.reload").click(); // after a dialog: see WindowSaveImageTest.openSaveDialog
+        answer("Discard");
         awaitRenderAfter(first);
         assertThat(edt(() -> frame.editor().text())).isEqualTo(sized(20));
         assertThat(edt(frame::getTitle)).isEqualTo("edited.scene — Raytracer");
@@ -134,11 +133,15 @@ class WindowFilesTest extends WindowTestSupport {
         Rendering first = openAndRender(scene("s.scene", sized(20)));
         shortcut(KeyEvent.VK_COMMA);
         DialogFixture dialog = WindowFinder.findDialog("settingsDialog").using(robot);
-        dialog.checkBox("setting.width.fromScene").requireSelected().uncheck();
-        dialog.spinner("setting.width").enterTextAndCommit("48");
-        dialog.checkBox("setting.threads.perCore").uncheck();
-        dialog.spinner("setting.threads").enterTextAndCommit("1");
-        dialog.button("settings.ok").click();
+        dialog.checkBox("setting.width.fromScene").requireSelected();
+        press(dialog.checkBox("setting.width.fromScene").target());
+        javax.swing.JSpinner width = dialog.spinner("setting.width").requireEnabled().target();
+        run(() -> width.setValue(48));
+        press(dialog.checkBox("setting.threads.perCore").target());
+        javax.swing.JSpinner threads = dialog.spinner("setting.threads").requireEnabled().target();
+        run(() -> threads.setValue(1));
+        press(dialog.button("settings.ok").target());
+        awaitNoDialog();
 
         Rendering second = awaitRenderAfter(first);
         assertThat(second.image.getWidth()).isEqualTo(48);
@@ -148,10 +151,13 @@ class WindowFilesTest extends WindowTestSupport {
         assertThat(prefs.get(Setting.HEIGHT.key(), null)).isNull();
 
         // back to the scene's value
-        shortcut(KeyEvent.VK_COMMA);
+        window.button("tool.menu.settings").click();
         dialog = WindowFinder.findDialog("settingsDialog").using(robot);
-        dialog.checkBox("setting.width.fromScene").requireNotSelected().check();
-        dialog.button("settings.ok").click();
+        dialog.checkBox("setting.width.fromScene").requireNotSelected();
+        press(dialog.checkBox("setting.width.fromScene").target());
+        dialog.spinner("setting.width").requireDisabled();
+        press(dialog.button("settings.ok").target());
+        awaitNoDialog();
         Rendering third = awaitRenderAfter(second);
         assertThat(third.image.getWidth()).isEqualTo(20);
     }
@@ -161,11 +167,11 @@ class WindowFilesTest extends WindowTestSupport {
         openAndRender(scene("q.scene", sized(20)));
         run(() -> frame.editor().textArea().append("\n// more"));
         shortcut(KeyEvent.VK_Q);
-        JOptionPaneFinder.findOptionPane().using(robot).buttonWithText("Cancel").click();
+        answer("Cancel");
         assertThat(edt(frame::isDisplayable)).isTrue();
 
-        shortcut(KeyEvent.VK_Q);
-        JOptionPaneFinder.findOptionPane().using(robot).buttonWithText("Discard").click();
+        window.close(); // closing the window asks the same
+        answer("Discard");
         await("the window to close", () -> !edt(frame::isDisplayable), RENDER_TIMEOUT);
         assertThat(Files.readString(dir.resolve("q.scene"))).isEqualTo(sized(20));
     }
