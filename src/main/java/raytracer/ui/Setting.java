@@ -39,8 +39,22 @@ record Setting(String key, String label, String help, double min, double max, do
             "N x N samples of a refined pixel, with adaptive sampling", 1, RenderSettings.MAX_SAMPLES, 1, 0,
             RenderSettings::maxSamples);
 
+    /**
+     * The contribution cutoff as a fixed weight (0: off). The scene's automatic cutoff has no
+     * number: its value reads as NaN and is shown as "auto".
+     */
+    static final Setting CUTOFF = new Setting("cutoff", "Reflection cutoff",
+            "Stop a reflected path once its weight (the product of ks C) falls below this (0: off, every path"
+                    + " runs to the depth bound); the scene's 'auto' cannot change an 8-bit result",
+            0, 1, 0.001, 4, r -> r.cutoff().automatic() ? Double.NaN : r.cutoff().weight());
+
     /** The settings of the scene file that the window can override, in dialog order. */
-    static final List<Setting> SCENE_SETTINGS = List.of(WIDTH, HEIGHT, DEPTH, SAMPLES, ADAPTIVE, MAX_SAMPLES);
+    static final List<Setting> SCENE_SETTINGS = List.of(WIDTH, HEIGHT, DEPTH, SAMPLES, ADAPTIVE, MAX_SAMPLES, CUTOFF);
+
+    /** {@code v} where a spinner needs a number: the scene's "auto" starts the spinner at the minimum. */
+    double spinnerValue(double v) {
+        return Double.isNaN(v) ? min : v;
+    }
 
     boolean integer() {
         return decimals == 0;
@@ -48,6 +62,9 @@ record Setting(String key, String label, String help, double min, double max, do
 
     /** {@code v} as this setting shows it: "640", "0.05". */
     String format(double v) {
+        if (Double.isNaN(v)) {
+            return "auto";
+        }
         if (integer()) {
             return Long.toString(Math.round(v));
         }

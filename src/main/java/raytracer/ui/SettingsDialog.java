@@ -51,9 +51,10 @@ final class SettingsDialog extends JDialog {
         for (Setting s : Setting.SCENE_SETTINGS) {
             double sceneValue = s.sceneValue().applyAsDouble(scene);
             OptionalDouble o = current.override(s);
+            double start = s.spinnerValue(o.orElse(sceneValue));
             JSpinner sp = new JSpinner(s.integer()
-                    ? new SpinnerNumberModel((int) Math.round(o.orElse(sceneValue)), (int) s.min(), (int) s.max(), 1)
-                    : new SpinnerNumberModel(o.orElse(sceneValue), s.min(), s.max(), s.step()));
+                    ? new SpinnerNumberModel((int) Math.round(start), (int) s.min(), (int) s.max(), 1)
+                    : new SpinnerNumberModel(start, s.min(), s.max(), s.step()));
             if (!s.integer()) {
                 sp.setEditor(new JSpinner.NumberEditor(sp, "0.0" + "#".repeat(Math.max(0, s.decimals() - 1))));
             }
@@ -65,7 +66,8 @@ final class SettingsDialog extends JDialog {
             cb.addActionListener(e -> {
                 sp.setEnabled(!cb.isSelected());
                 if (cb.isSelected()) {
-                    sp.setValue(s.integer() ? (Object) (int) Math.round(sceneValue) : (Object) sceneValue);
+                    double v = s.spinnerValue(sceneValue);
+                    sp.setValue(s.integer() ? (Object) (int) Math.round(v) : (Object) v);
                 }
             });
             spinners.put(s, sp);

@@ -5,6 +5,7 @@ import java.util.Map;
 import java.util.OptionalDouble;
 import java.util.prefs.Preferences;
 import raytracer.render.Renderer;
+import raytracer.scene.Cutoff;
 import raytracer.scene.RenderSettings;
 
 /**
@@ -97,7 +98,9 @@ final class WindowSettings {
         return scene.withSize(intValue(Setting.WIDTH, scene), intValue(Setting.HEIGHT, scene))
                 .withDepth(intValue(Setting.DEPTH, scene))
                 .withSampling(intValue(Setting.SAMPLES, scene), value(Setting.ADAPTIVE, scene),
-                        intValue(Setting.MAX_SAMPLES, scene));
+                        intValue(Setting.MAX_SAMPLES, scene))
+                .withCutoff(overrides.containsKey(Setting.CUTOFF)
+                        ? Cutoff.weight(overrides.get(Setting.CUTOFF)) : scene.cutoff());
     }
 
     /** Reads the settings; a missing or invalid entry counts as unset. */

@@ -25,6 +25,19 @@ class WindowSettingsTest {
     }
 
     @Test
+    void theCutoffFollowsTheSceneUntilOverriddenAndZeroTurnsItOff() {
+        RenderSettings scene = RenderSettings.DEFAULT.withSize(300, 200);
+        assertThat(scene.cutoff()).isEqualTo(raytracer.scene.Cutoff.AUTO);
+        assertThat(WindowSettings.DEFAULT.with(Setting.WIDTH, 64).applyTo(scene).cutoff())
+                .isEqualTo(raytracer.scene.Cutoff.AUTO);
+        assertThat(WindowSettings.DEFAULT.with(Setting.CUTOFF, 0).applyTo(scene).cutoff())
+                .isEqualTo(raytracer.scene.Cutoff.OFF);
+        assertThat(WindowSettings.DEFAULT.with(Setting.CUTOFF, 0.01).applyTo(scene).cutoff())
+                .isEqualTo(raytracer.scene.Cutoff.weight(0.01));
+        assertThat(Setting.CUTOFF.format(Setting.CUTOFF.sceneValue().applyAsDouble(scene))).isEqualTo("auto");
+    }
+
+    @Test
     void samplingSettingsAreCheckedTogether() {
         // samples 8 with max_samples 8 is valid although samples 8 alone would exceed the scene's max 4
         RenderSettings adaptive = RenderSettings.DEFAULT.withSampling(1, 0.1, 4);
