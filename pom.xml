@@ -96,6 +96,19 @@
 
   <build>
     <finalName>raytracer</finalName>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+      </resource>
+      <!-- The showcase scene is also the window's default scene: one file, bundled into the jar. -->
+      <resource>
+        <directory>scenes</directory>
+        <includes>
+          <include>showcase.scene</include>
+        </includes>
+        <targetPath>raytracer/ui</targetPath>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.antlr</groupId>

@@ -78,8 +78,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     }
 
     static final String APP_NAME = "Raytracer";
-    static final String DEFAULT_SCENE_NAME = "default.scene";
-    static final String DEFAULT_SCENE_RESOURCE = "/raytracer/ui/default.scene";
+    static final String DEFAULT_SCENE_NAME = "showcase.scene";
+    static final String DEFAULT_SCENE_RESOURCE = "/raytracer/ui/showcase.scene";
     /** Interval of the progressive display's updates (20 per second). */
     private static final int FRAME_MILLIS = 50;
     private static final int STATUS_MILLIS = 100;
