@@ -18,12 +18,14 @@ import raytracer.accuracy.StudyScenes;
 
 /** {@code accuracy [--out DIR]}: the speed-versus-error study and its report. */
 @Command(name = "accuracy", mixinStandardHelpOptions = true,
-        description = {"Measures render time against image error on a fixed set of scenes built in code",
-                "(edges, thin features, highlights, reflections, facing mirrors): renders a reference",
-                "(16 x 16 samples per pixel, full depth, no cutoff), then uniform sampling 1x1 to 4x4,",
-                "adaptive sampling at several thresholds, depths 1 to 5 with and without the cutoff, and",
-                "fixed cutoffs; writes DIR/speed-vs-error.md, DIR/speed-vs-error.csv and the images and",
-                "plots under DIR/images/. Takes a few minutes at the default size on two cores."},
+        description = {"Measures render time against image error on a fixed set of scenes",
+                "(edges, thin features, highlights, reflections, facing mirrors, and the",
+                "Stanford bunny when ../shared/models is present): renders a reference",
+                "(16 x 16 samples per pixel, full depth, no cutoff), then uniform sampling",
+                "1x1 to 4x4, adaptive sampling at several thresholds, depths 1 to 5 with and",
+                "without the cutoff, and fixed cutoffs; writes DIR/speed-vs-error.md,",
+                "DIR/speed-vs-error.csv and the images and plots under DIR/images/.",
+                "Takes about two minutes at the default size on two cores."},
         footer = {"", "Exit codes: 0 success, 1 failure (I/O or internal), 2 bad usage."})
 public final class AccuracyCommand implements Callable<Integer> {
 

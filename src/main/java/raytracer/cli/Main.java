@@ -22,6 +22,8 @@ public final class Main implements Callable<Integer> {
     public static final int FAILURE = 1;
     public static final int SCENE_ERROR = 2;
 
+    private static final int USAGE_WIDTH = 120;
+
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENE", description = "Scene file to open in the window.")
     Path scene;
 
@@ -50,6 +52,8 @@ public final class Main implements Callable<Integer> {
 
     private static int run(Main main, String[] args, PrintWriter out, PrintWriter err) {
         CommandLine cl = new CommandLine(main);
+        // The descriptions are written in lines of up to about 100 characters: print them as written.
+        cl.setUsageHelpWidth(USAGE_WIDTH);
         cl.setOut(out);
         cl.setErr(err);
         cl.setExecutionExceptionHandler((e, commandLine, parseResult) -> {
