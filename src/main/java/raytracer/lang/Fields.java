@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.function.DoublePredicate;
+import java.util.function.Function;
 import java.util.stream.Collectors;
 import org.antlr.v4.runtime.Token;
 import raytracer.math.Rgb;
@@ -133,6 +134,21 @@ final class Fields {
     }
 
     /**
+     * The value of a single-valued field, converted: {@code orElse} when the field is absent (a
+     * null {@code orElse} makes the field required: then a "missing field" error), null when its
+     * value is broken (already reported). The one place where the typed readers below look a
+     * single-valued field up.
+     */
+    private <T> T read(String name, T orElse, Function<Value, T> convert) {
+        Field f = fields.get(name);
+        if (f == null) {
+            return orElse != null ? orElse : missing(name);
+        }
+        Value v = single(f);
+        return v == null ? null : convert.apply(v);
+    }
+
+    /**
      * A number field.
      *
      * @param orElse the default when the field is absent; null makes the field required
@@ -140,46 +156,34 @@ final class Fields {
      * @param rule   that range in words, after the field's name: "must be positive"
      */
     Double number(String name, Double orElse, DoublePredicate valid, String rule) {
-        Field f = fields.get(name);
-        if (f == null) {
-            return orElse != null ? orElse : missing(name);
-        }
-        Value v = single(f);
-        if (v == null) {
-            return null;
-        }
-        if (!(v instanceof Value.NumberValue n)) {
-            return mismatch(name, v, "a number");
-        }
-        if (!valid.test(n.value())) {
-            return invalid(v, name + " " + rule + ", found " + n.token().getText());
-        }
-        return n.value();
+        return read(name, orElse, v -> {
+            if (!(v instanceof Value.NumberValue n)) {
+                return mismatch(name, v, "a number");
+            }
+            if (!valid.test(n.value())) {
+                return invalid(v, name + " " + rule + ", found " + n.token().getText());
+            }
+            return n.value();
+        });
     }
 
     /**
      * The contribution cutoff: a weight in [0, 1] (0 turns it off), or the string {@code "auto"} or
-     * {@code "off"}.
+     * {@code "off"}; {@code orElse} (not null) when absent.
      */
     Cutoff cutoff(String name, Cutoff orElse) {
-        Field f = fields.get(name);
-        if (f == null) {
-            return orElse;
-        }
-        Value v = single(f);
-        if (v == null) {
-            return null;
-        }
-        if (v instanceof Value.NumberValue n) {
-            if (!(n.value() >= 0 && n.value() <= 1)) {
-                return invalid(v, name + " must lie in [0, 1] (0: off), found " + n.token().getText());
+        return read(name, orElse, v -> {
+            if (v instanceof Value.NumberValue n) {
+                if (!(n.value() >= 0 && n.value() <= 1)) {
+                    return invalid(v, name + " must lie in [0, 1] (0: off), found " + n.token().getText());
+                }
+                return Cutoff.weight(n.value());
             }
-            return Cutoff.weight(n.value());
-        }
-        if (v instanceof Value.StringValue str && (str.value().equals("auto") || str.value().equals("off"))) {
-            return Cutoff.parse(str.value());
-        }
-        return mismatch(name, v, "a weight in [0, 1], \"auto\" or \"off\"");
+            if (v instanceof Value.StringValue str && (str.value().equals("auto") || str.value().equals("off"))) {
+                return Cutoff.parse(str.value());
+            }
+            return mismatch(name, v, "a weight in [0, 1], \"auto\" or \"off\"");
+        });
     }
 
     /** A whole-number field in {@code [min, max]}; {@code 640}, {@code 640.} and {@code 6.4e2} are all 640. */
@@ -210,21 +214,15 @@ final class Fields {
      * @param nonZero whether the zero vector is refused (directions and normals)
      */
     Vec3 vector(String name, Vec3 orElse, boolean nonZero) {
-        Field f = fields.get(name);
-        if (f == null) {
-            return orElse != null ? orElse : missing(name);
-        }
-        Value v = single(f);
-        if (v == null) {
-            return null;
-        }
-        if (!(v instanceof Value.VectorValue vec)) {
-            return mismatch(name, v, "a vector <x, y, z>");
-        }
-        if (nonZero && vec.value().isZero()) {
-            return invalid(v, name + " must not be the zero vector");
-        }
-        return vec.value();
+        return read(name, orElse, v -> {
+            if (!(v instanceof Value.VectorValue vec)) {
+                return mismatch(name, v, "a vector <x, y, z>");
+            }
+            if (nonZero && vec.value().isZero()) {
+                return invalid(v, name + " must not be the zero vector");
+            }
+            return vec.value();
+        });
     }
 
     /** A required field of exactly {@code count} vectors. */
@@ -253,18 +251,12 @@ final class Fields {
 
     /** A string field; {@code orElse} when absent (null makes the field required). */
     String string(String name, String orElse) {
-        Field f = fields.get(name);
-        if (f == null) {
-            return orElse != null ? orElse : missing(name);
-        }
-        Value v = single(f);
-        if (v == null) {
-            return null;
-        }
-        if (!(v instanceof Value.StringValue str)) {
-            return mismatch(name, v, "a string \"...\"");
-        }
-        return str.value();
+        return read(name, orElse, v -> {
+            if (!(v instanceof Value.StringValue str)) {
+                return mismatch(name, v, "a string \"...\"");
+            }
+            return str.value();
+        });
     }
 
     /**
@@ -296,43 +288,31 @@ final class Fields {
 
     /** A colour field (a number for a grey, rgb(r, g, b) or #rrggbb), every channel in [0, 1]. */
     Rgb color(String name, Rgb orElse) {
-        Field f = fields.get(name);
-        if (f == null) {
-            return orElse != null ? orElse : missing(name);
-        }
-        Value v = single(f);
-        if (v == null) {
-            return null;
-        }
-        Rgb c = color(v, name, log);
-        if (c == null) {
-            failed = true;
-        }
-        return c;
+        return read(name, orElse, v -> {
+            Rgb c = color(v, name, log);
+            if (c == null) {
+                failed = true;
+            }
+            return c;
+        });
     }
 
     /** A material field: the name of a material defined earlier, or an inline block. */
     Material material(String name, Material orElse, MaterialSource source) {
-        Field f = fields.get(name);
-        if (f == null) {
-            return orElse != null ? orElse : missing(name);
-        }
-        Value v = single(f);
-        if (v == null) {
-            return null;
-        }
-        Material m;
-        if (v instanceof Value.NameValue n) {
-            m = source.named(n);
-        } else if (v instanceof Value.BlockValue b) {
-            m = source.inline(b);
-        } else {
-            return mismatch(name, v, "a material name or a block { ... }");
-        }
-        if (m == null) {
-            failed = true;
-        }
-        return m;
+        return read(name, orElse, v -> {
+            Material m;
+            if (v instanceof Value.NameValue n) {
+                m = source.named(n);
+            } else if (v instanceof Value.BlockValue b) {
+                m = source.inline(b);
+            } else {
+                return mismatch(name, v, "a material name or a block { ... }");
+            }
+            if (m == null) {
+                failed = true;
+            }
+            return m;
+        });
     }
 
     /**
