@@ -113,30 +113,15 @@ public final class Watertight {
         if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) {
             return Double.POSITIVE_INFINITY;
         }
-        // The terms have one sign, so det has it too, without cancellation.
-        double det = u + v + w;
-        if (det == 0) { // the ray lies in the triangle's plane, or the triangle is seen edge-on
-            return Double.POSITIVE_INFINITY;
+        if (u == 0 || v == 0 || w == 0) { // the ray passes through an edge or a vertex: who owns it
+            double det = u + v + w;
+            if (det == 0 || (u == 0 && !ownsTie(cys - bys, bxs - cxs, det))
+                    || (v == 0 && !ownsTie(ays - cys, cxs - axs, det))
+                    || (w == 0 && !ownsTie(bys - ays, axs - bxs, det))) {
+                return Double.POSITIVE_INFINITY;
+            }
         }
-        if ((u == 0 && !ownsTie(cys - bys, bxs - cxs, det))
-                || (v == 0 && !ownsTie(ays - cys, cxs - axs, det))
-                || (w == 0 && !ownsTie(bys - ays, axs - bxs, det))) {
-            return Double.POSITIVE_INFINITY;
-        }
-        // t is the barycentric mean of the sheared depths (it lies between the vertices' depths).
-        double sz = ray.sz;
-        double azs = sz * akz, bzs = sz * bkz, czs = sz * ckz;
-        double t = (u * azs + v * bzs + w * czs) / det;
-        if (!(t > 0 && t < tMax)) {
-            return Double.POSITIVE_INFINITY;
-        }
-        // Keep t only if it is positive beyond its rounding error (pbrt-v4, section 6.8.7): a
-        // bound on the error of the sheared coordinates (translation, shear: 5 roundings in x and
-        // y, 3 in z), carried through the edge functions and the division. This rejects a ray
-        // that starts on the triangle, and one that lies in its plane to within rounding, whose
-        // tiny det makes the barycentric t meaningless.
-        return t > errorOfT(axs, ays, azs, bxs, bys, bzs, cxs, cys, czs, u, v, w, det)
-                ? t : Double.POSITIVE_INFINITY;
+        return distance(ray.sz, tMax, axs, ays, akz, bxs, bys, bkz, cxs, cys, ckz, u, v, w);
     }
 
     /**
@@ -186,14 +171,20 @@ public final class Watertight {
     }
 
     /**
-     * The last steps of the test once the edge functions (none zero) agree in sign: the ray's
-     * {@code t} if it lies in {@code (0, tMax)} beyond its rounding error, else {@code +inf}.
+     * The last steps of both tests once the edge functions agree in sign (and any tie is owned):
+     * the ray's {@code t} if it lies in {@code (0, tMax)} beyond its rounding error, else
+     * {@code +inf}. {@code t} is the barycentric mean of the sheared depths, so it lies between the
+     * vertices' depths. It is kept only if it is positive beyond its rounding error (pbrt-v4,
+     * section 6.8.7): a bound on the error of the sheared coordinates (translation, shear: 5
+     * roundings in x and y, 3 in z), carried through the edge functions and the division. This
+     * rejects a ray that starts on the triangle, and one that lies in its plane to within
+     * rounding, whose tiny det makes the barycentric t meaningless.
      */
     private static double distance(double sz, double tMax, double axs, double ays, double akz,
                                    double bxs, double bys, double bkz, double cxs, double cys, double ckz,
                                    double u, double v, double w) {
-        double det = u + v + w;
-        if (det == 0) {
+        double det = u + v + w; // the terms have one sign, so det has it too, without cancellation
+        if (det == 0) { // the ray lies in the triangle's plane, or the triangle is seen edge-on
             return Double.POSITIVE_INFINITY;
         }
         double azs = sz * akz, bzs = sz * bkz, czs = sz * ckz;
