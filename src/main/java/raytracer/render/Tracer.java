@@ -52,6 +52,8 @@ public final class Tracer {
     private final Ray[] toLight;
     private long rays;
     private long pathKey;
+    /** Where the secondary rays of the current hit start (see {@link #offsetOrigin}). */
+    private final double[] origin = new double[3];
 
     public Tracer(PreparedScene scene) {
         this.s = scene;
@@ -150,9 +152,8 @@ public final class Tracer {
             }
 
             // Where secondary rays start (the point offset along g), computed once if needed.
-            double ox = 0, oy = 0, oz = 0;
             boolean haveOrigin = false;
-            if ((kd > 0 || ks > 0) && !m.color().isBlack()) {
+            if (m.respondsToLight()) {
                 for (int j = 0; j < s.lx.length; j++) {
                     double ljx = s.lx[j], ljy = s.ly[j], ljz = s.lz[j];
                     double nl = nx * ljx + ny * ljy + nz * ljz;
@@ -171,15 +172,12 @@ public final class Tracer {
                         continue;
                     }
                     if (!haveOrigin) {
-                        double eps = RayOffset.distance(sp);
-                        Vec3 p = sp.point();
-                        ox = p.x() + eps * gx;
-                        oy = p.y() + eps * gy;
-                        oz = p.z() + eps * gz;
+                        offsetOrigin(sp, gx, gy, gz);
                         haveOrigin = true;
                     }
                     rays++;
-                    if (s.world.occluded(new Ray(ox, oy, oz, toLight[j]), Double.POSITIVE_INFINITY)) {
+                    if (s.world.occluded(new Ray(origin[0], origin[1], origin[2], toLight[j]),
+                            Double.POSITIVE_INFINITY)) {
                         key = mix(key, -1L - j);
                         if (rec != null) {
                             rec.light(j, ShadingTrace.Visibility.SHADOWED, nl);
@@ -236,11 +234,7 @@ public final class Tracer {
                 rec.endHit(lr, lg, lb, ShadingTrace.End.REFLECTED);
             }
             if (!haveOrigin) {
-                double eps = RayOffset.distance(sp);
-                Vec3 p = sp.point();
-                ox = p.x() + eps * gx;
-                oy = p.y() + eps * gy;
-                oz = p.z() + eps * gz;
+                offsetOrigin(sp, gx, gy, gz);
             }
             double rx = dx - 2 * nd * nx, ry = dy - 2 * nd * ny, rz = dz - 2 * nd * nz;
             if (smooth && !(rx * gx + ry * gy + rz * gz > 0)) {
@@ -252,11 +246,24 @@ public final class Tracer {
                 rz = dz - 2 * gd * gz;
             }
             double rl = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            ray = new Ray(ox, oy, oz, rx / rl, ry / rl, rz / rl);
+            ray = new Ray(origin[0], origin[1], origin[2], rx / rl, ry / rl, rz / rl);
         }
         out[0] = cr;
         out[1] = cg;
         out[2] = cb;
         pathKey = key;
+    }
+
+    /**
+     * Sets {@link #origin} to the hit point pushed along {@code g} (the geometric normal turned
+     * to the side the secondary rays leave by) by {@link RayOffset#distance}: the same point as
+     * {@link RayOffset#origin}, without allocating it.
+     */
+    private void offsetOrigin(SurfacePoint sp, double gx, double gy, double gz) {
+        double eps = RayOffset.distance(sp);
+        Vec3 p = sp.point();
+        origin[0] = p.x() + eps * gx;
+        origin[1] = p.y() + eps * gy;
+        origin[2] = p.z() + eps * gz;
     }
 }

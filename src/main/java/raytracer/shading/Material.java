@@ -30,6 +30,11 @@ public record Material(Rgb color, double kd, double ks, double n) {
     /** The default material: white, purely diffuse. */
     public static final Material DEFAULT = new Material(Rgb.WHITE, 1, 0, 1);
 
+    /** Whether a light can add anything: {@code kd} or {@code ks} is positive and {@code C} is not black. */
+    public boolean respondsToLight() {
+        return (kd > 0 || ks > 0) && !color.isBlack();
+    }
+
     /** Whether a mirror reflection can add anything: {@code ks C} is not black. */
     public boolean reflects() {
         return ks > 0 && !color.isBlack();
