@@ -308,6 +308,20 @@ public final class Bvh implements Intersector {
             }
         }
 
+        /** Splits {@code [start, end)} at its middle, with the boxes of each half; returns the middle. */
+        int halve(int start, int end, float[] left, float[] right) {
+            int mid = start + (end - start) / 2;
+            initBounds(left);
+            initBounds(right);
+            for (int i = start; i < mid; i++) {
+                grow(left, i);
+            }
+            for (int i = mid; i < end; i++) {
+                grow(right, i);
+            }
+            return mid;
+        }
+
         void leaf(int node, int start, int end, int depth) {
             this.node[NODE * node + 6] = Float.intBitsToFloat(start);
             this.node[NODE * node + 7] = Float.intBitsToFloat(end - start);
@@ -344,15 +358,7 @@ public final class Bvh implements Intersector {
                         leaf(node, start, end, depth);
                         return;
                     }
-                    mid = start + size / 2;
-                    initBounds(left);
-                    initBounds(right);
-                    for (int i = start; i < mid; i++) {
-                        grow(left, i);
-                    }
-                    for (int i = mid; i < end; i++) {
-                        grow(right, i);
-                    }
+                    mid = halve(start, end, left, right);
                 } else {
                     mid = split(start, end, bounds, axis, ext, left, right, s);
                     if (mid < 0 && size <= MAX_LEAF) {
@@ -360,15 +366,7 @@ public final class Bvh implements Intersector {
                         return;
                     }
                     if (mid < 0) { // no split found among the bins (rounding): halve the range
-                        mid = start + size / 2;
-                        initBounds(left);
-                        initBounds(right);
-                        for (int i = start; i < mid; i++) {
-                            grow(left, i);
-                        }
-                        for (int i = mid; i < end; i++) {
-                            grow(right, i);
-                        }
+                        mid = halve(start, end, left, right);
                     }
                 }
                 int c = s.pair(this);
