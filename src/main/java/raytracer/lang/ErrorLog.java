@@ -29,6 +29,9 @@ final class ErrorLog {
     /** The most errors reported while building; the build stops at the next one. */
     static final int KEPT = 1000;
 
+    /** The most errors dropped as repeats of one already reported; the build stops at the next one. */
+    static final int REPEATS = 100_000;
+
     /** Thrown to stop the build when {@link #KEPT} errors have been reported. */
     static final class TooMany extends RuntimeException {
         TooMany() {
@@ -77,6 +80,7 @@ final class ErrorLog {
     /** The places reported, with the instance that reported them. */
     private final Map<String, Integer> seen = new HashMap<>();
     private long found;
+    private int repeats;
 
     /** The log of the scene file {@code file}, whose text is {@code source}. */
     ErrorLog(String file, String source) {
@@ -192,14 +196,25 @@ final class ErrorLog {
     }
 
     private void add(Text text, int line, int column, int length, String message, Chain c, SceneError.Severity severity) {
+        add(text, line, column, length, message, c, severity, false);
+    }
+
+    private void add(Text text, int line, int column, int length, String message, Chain c, SceneError.Severity severity,
+                     boolean note) {
         String source = text.line(line);
         // Keep the caret on the line: at most up to its end (one caret past it for an end of file).
         int max = Math.max(1, source.length() - column + 1);
         int len = Math.max(1, Math.min(length, max));
         String place = text.name + ":" + line + ":" + column + ":" + len + c.key() + (severity == SceneError.Severity.WARNING ? "w" : "");
-        Integer first = seen.putIfAbsent(place, instance);
+        Integer first = note ? null : seen.putIfAbsent(place, instance);
         if (first != null && first != instance) {
-            return; // an earlier run of this code already reported this place
+            // an earlier run of this code already reported this place
+            if (severity == SceneError.Severity.ERROR && building && ++repeats > REPEATS) {
+                add(text, line, column, length, "this error repeats in every run of its code: the scene stopped being "
+                        + "run after " + REPEATS + " repeats", c, SceneError.Severity.WARNING, true);
+                throw new TooMany();
+            }
+            return;
         }
         if (severity == SceneError.Severity.ERROR && building && errors.size() >= KEPT) {
             throw new TooMany();

@@ -184,6 +184,17 @@ class ProgramTest {
                 positioned("for i in 1 .. 100 { sphere { center <0, 0, 0> radius -i material x } }"));
     }
 
+    @Test
+    void aLoopOfTenMillionIterationsThatErrsInEachGivesOneErrorAndStopsEarly() {
+        SceneException e = org.junit.jupiter.api.Assertions.assertThrows(SceneException.class,
+                () -> SceneSources.compile("for i in 1 .. 10000000 { sphere { center <0, 0, 0>  radius -i } }"));
+        assertEquals(List.of("1:60: radius must be positive, found -1"),
+                e.errors().stream().map(x -> x.line() + ":" + x.column() + ": " + x.message()).toList());
+        assertEquals(List.of("1:60: this error repeats in every run of its code: the scene stopped being run after "
+                        + "100000 repeats"),
+                e.warnings().stream().map(x -> x.line() + ":" + x.column() + ": " + x.message()).toList());
+    }
+
     // ------------------------------------------------------------------------- conditions
 
     @Test
