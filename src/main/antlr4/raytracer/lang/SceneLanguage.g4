@@ -192,7 +192,7 @@ tokens { VALUE_KEYWORD, NAMED_KEYWORD, BLOCK_KEYWORD, FIELD_KEYWORD }
      * unless it comes right after the unknown keyword (the kind of a misspelt light, the name of a
      * misspelt material).
      */
-    private boolean unknownGoesOn() {
+    boolean unknownGoesOn() {
         Token previous = _input.LT(-1);
         if (previous == _ctx.getStart()) {
             return true;
@@ -275,9 +275,11 @@ block
 
 // A field: a name and its values, written side by side; a flag (a field of no value) only where
 // the statement has that flag. The values end at the next field's name (fieldAhead). After
-// `material`, a word is the name of a material (or of a value that holds one).
+// `material`, a word is the name of a material (or of a value that holds one). Only the first value
+// may be a block: a word followed by a block is the next field (`material { ... }`), told from one
+// more value at once, which a prediction would otherwise follow through the whole block.
 field
-    : key=(IDENT | FIELD_KEYWORD) ( {!(flagKey() && fieldAhead())}? value ( {!fieldAhead()}? value )*
+    : key=(IDENT | FIELD_KEYWORD) ( {!(flagKey() && fieldAhead())}? value ( {!fieldAhead()}? more+=expr )*
                                   | {flagKey()}? )
     ;
 
@@ -296,7 +298,7 @@ expr
     | NUMBER                                                # numberExpr
     | STRING                                                # stringExpr
     | HEX_COLOR                                             # hexColorExpr
-    | '<' x=expr ',' y=expr ',' z=expr '>'                  # vectorExpr
+    | '<' x=expr ',' y=expr ( '>' | ',' z=expr '>' )        # vectorExpr    // <u, v>: a pair
     | RGB '(' r=expr ',' g=expr ',' b=expr ')'              # rgbExpr
     | name=IDENT '(' ( args+=expr ( ',' args+=expr )* )? ')' # callExpr
     | name=IDENT                                            # nameExpr
@@ -392,6 +394,14 @@ BLOCK_COMMENT
 
 WS
     : [ \t\r\n\f]+ -> skip
+    ;
+
+// Any other character: none of the rules above starts with it. A token rather than a lexer error
+// (which costs an exception per character), so that a run of a million of them is read as fast as
+// a million words; SceneParser reports each run as "unexpected characters" and drops it. Last, so
+// that it only ever matches where no other rule does.
+UNEXPECTED
+    : .
     ;
 
 fragment SIGN   : [+-] ;

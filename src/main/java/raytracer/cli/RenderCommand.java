@@ -1,8 +1,13 @@
 package raytracer.cli;
 
+import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -11,13 +16,18 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import raytracer.image.AnimatedGif;
 import raytracer.image.AtomicOutput;
+import raytracer.image.FrameFiles;
 import raytracer.image.ImageFiles;
 import raytracer.image.ImageFormat;
 import raytracer.image.OutputOptions;
+import raytracer.input.Printable;
+import raytracer.lang.ErrorReport;
 import raytracer.lang.SceneError;
 import raytracer.lang.SceneException;
 import raytracer.lang.SceneParser;
+import raytracer.lang.SceneSource;
 import raytracer.render.BandRenderer;
 import raytracer.render.PixelRows;
 import raytracer.render.PreparedScene;
@@ -28,14 +38,13 @@ import raytracer.render.RenderJob;
 import raytracer.render.RenderStats;
 import raytracer.render.Renderer;
 import raytracer.render.TileListener;
-import raytracer.scene.Cutoff;
-import raytracer.scene.Frame;
 import raytracer.scene.RenderSettings;
 import raytracer.scene.Scene;
 
 /** {@code render SCENE -o OUT}: renders a scene file to an image without opening a window. */
 @Command(name = "render", mixinStandardHelpOptions = true,
-        description = {"Renders SCENE to an image file (PNG, PPM, PFM, TIFF, JPEG, BMP or TGA, from the extension of OUT).",
+        description = {"Renders SCENE to an image file (PNG, PPM, PFM, TIFF, JPEG, BMP or TGA, from the extension of OUT),",
+                "or the frames of an animated SCENE to numbered image files (OUT with # signs) or to an animated GIF.",
                 "Prints the image size, the time spent parsing, preparing and rendering, the rays traced",
                 "and the rays per second on standard error. Options override the scene's settings."},
         footer = {"", "Exit codes: 0 success, 1 failure (I/O or internal), 2 bad usage or scene errors."})
@@ -108,9 +117,20 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--quiet", description = "Print nothing but errors.")
     boolean quiet;
 
+    @Option(names = "--frames", paramLabel = "A-B|N",
+            description = {"The frames of an animation to render, from 1 (default: all of them), to OUT with # signs",
+                    "for the zero-padded frame number (out/frame-####.png), or to OUT.gif (one looping GIF)."})
+    String frames;
+
+    @Option(names = "--resume", description = "Skip the frames whose files are already written completely.")
+    boolean resume;
+
     @Override
     public Integer call() {
         PrintWriter err = spec.commandLine().getErr();
+        if (frames != null || resume || FrameFiles.isPattern(output.toString()) || AnimatedGif.isGif(output)) {
+            return renderAnimation(err);
+        }
         if (ImageFormat.of(output).isEmpty()) {
             err.println("error: cannot tell the image format of '" + output + "': use one of the extensions "
                     + ImageFormat.supported());
@@ -136,21 +156,25 @@ public final class RenderCommand implements Callable<Integer> {
         Warmup warmup = Warmup.start();
         Scene parsed;
         try {
-            SceneParser.Result compiled = SceneParser.compile(scene, Frame.STILL);
-            for (SceneError warning : compiled.warnings()) {
-                err.println(warning.format());
+            SceneParser.Parsed read = SceneParser.parseFile(scene);
+            parsed = read.scene();
+            printWarnings(read.warnings(), read.warnings().size(), err);
+            String clash = outputClash(read.files());
+            if (clash != null) {
+                warmup.stop();
+                err.println("error: " + clash);
+                return Main.SCENE_ERROR;
             }
-            parsed = compiled.scene();
         } catch (SceneException e) {
             warmup.stop();
-            for (SceneError error : e.errors()) {
-                err.println(error.format());
-            }
-            for (SceneError warning : e.warnings()) {
-                err.println(warning.format());
-            }
-            int n = e.errors().size();
-            err.println(n + (n == 1 ? " error" : " errors") + " in " + scene);
+            printErrors(e, err);
+            return Main.SCENE_ERROR;
+        }
+        if (!parsed.settings().animation().isStill()) {
+            warmup.stop();
+            err.println("error: '" + output + "' names one image, and " + scene + " is an animation of "
+                    + parsed.settings().animation().frames() + " frames: put # signs in the name for the frame number"
+                    + " (for example out/frame-####.png), or write a .gif");
             return Main.SCENE_ERROR;
         }
         Scene s;
@@ -212,6 +236,141 @@ public final class RenderCommand implements Callable<Integer> {
             }
             err.printf(Locale.ROOT, "rays     %d (%.2f million per second, %.2f per thread)%n", stats.rays(),
                     stats.raysPerSecond() / 1e6, stats.raysPerSecond() / 1e6 / stats.threads());
+        }
+        if (stats.unsettled() > 0) {
+            // printed even when quiet: the image is not the model's in these pixels
+            err.printf(Locale.ROOT, "note     %d pixels may differ from the model by an 8-bit step or more: the rays the"
+                    + " automatic cutoff skipped carry too much light to settle them cheaply (deep glass);"
+                    + " --cutoff off renders the model exactly%n", stats.unsettled());
+        }
+        return Main.OK;
+    }
+
+    /** The options shared with the cluster command, from this command's. */
+    private RenderOptions sharedOptions() {
+        RenderOptions o = new RenderOptions();
+        o.scene = scene;
+        o.output = output.toString();
+        o.frames = frames;
+        o.resume = resume;
+        o.width = width;
+        o.height = height;
+        o.depth = depth;
+        o.samples = samples;
+        o.adaptive = adaptive;
+        o.maxSamples = maxSamples;
+        o.cutoff = cutoff;
+        o.quiet = quiet;
+        return o;
+    }
+
+    /** An animation, numbered frames or a GIF ({@link RenderPlan}); the image options are a still's. */
+    private int renderAnimation(PrintWriter err) {
+        if (region != null || bits != null || gamma != null || alpha || quality != null) {
+            err.println("error: --region, --bits, --gamma, --alpha and --quality are options of a single image,"
+                    + " not of numbered frames or a GIF");
+            return Main.SCENE_ERROR;
+        }
+        int workers = threads.resolve(err);
+        RenderPlan plan;
+        try {
+            SceneSource source;
+            try {
+                source = SceneSource.read(scene);
+            } catch (SceneException e) {
+                throw RenderPlan.sceneErrors(e, scene.toString(), null);
+            }
+            plan = RenderPlan.make(source, scene.toString(), sharedOptions());
+        } catch (RenderPlan.PlanException e) {
+            e.lines().forEach(err::println);
+            return e.exitCode();
+        }
+        return renderFrames(plan, workers, resume, quiet, err);
+    }
+
+    /**
+     * Renders the frames of {@code plan} one after the other, each on {@code workers} threads: to
+     * numbered files, each written atomically as soon as it is done (with {@code --resume}, those
+     * already complete are skipped), or to one GIF at the end.
+     */
+    static int renderFrames(RenderPlan plan, int workers, boolean resume, boolean quiet, PrintWriter err) {
+        List<Integer> todo = new ArrayList<>();
+        int skipped = 0;
+        for (int k : plan.frames()) {
+            if (resume && plan.kind() == RenderPlan.Kind.FRAMES) {
+                Scene s;
+                try {
+                    s = plan.scene(k);
+                } catch (RenderPlan.PlanException e) {
+                    e.lines().forEach(err::println);
+                    return e.exitCode();
+                }
+                if (FrameFiles.isComplete(Path.of(plan.output(k)), s.settings().width(), s.settings().height())) {
+                    skipped++;
+                    continue;
+                }
+            }
+            todo.add(k);
+        }
+        try {
+            plan.check(todo);
+        } catch (RenderPlan.PlanException e) {
+            e.lines().forEach(err::println);
+            return e.exitCode();
+        }
+        if (!quiet && skipped > 0) {
+            err.printf(Locale.ROOT, "resume   %d of %d frames already written%n", skipped, plan.frames().size());
+        }
+        List<BufferedImage> gif = new ArrayList<>();
+        long start = System.nanoTime();
+        long rays = 0;
+        int n = 0;
+        for (int k : todo) {
+            Scene s;
+            try {
+                s = plan.scene(k);
+            } catch (RenderPlan.PlanException e) {
+                e.lines().forEach(err::println);
+                return e.exitCode();
+            }
+            long f0 = System.nanoTime();
+            RenderJob.Result result = Renderer.start(new PreparedScene(s), workers, TileListener.NONE).await();
+            rays += result.stats().rays();
+            BufferedImage image = ImageFiles.toImage(result.framebuffer());
+            String out = plan.output(k);
+            if (plan.kind() == RenderPlan.Kind.GIF) {
+                gif.add(image);
+            } else {
+                try {
+                    ImageFiles.write(image, Path.of(out), plan.format());
+                } catch (IOException e) {
+                    err.println("error: cannot write " + out + ": " + e.getMessage());
+                    return Main.FAILURE;
+                }
+            }
+            n++;
+            if (!quiet) {
+                err.printf(Locale.ROOT, "frame %d (%d of %d)  %d x %d  %.3f s%s%n", k, n, todo.size(),
+                        s.settings().width(), s.settings().height(), (System.nanoTime() - f0) / 1e9,
+                        plan.kind() == RenderPlan.Kind.GIF ? "" : "  " + out);
+            }
+        }
+        if (plan.kind() == RenderPlan.Kind.GIF) {
+            try {
+                AnimatedGif.write(gif, plan.animation().fps(), Path.of(plan.output()));
+            } catch (IOException e) {
+                err.println("error: cannot write " + plan.output() + ": " + e.getMessage());
+                return Main.FAILURE;
+            }
+        }
+        double seconds = (System.nanoTime() - start) / 1e9;
+        if (!quiet) {
+            err.printf(Locale.ROOT, "frames   %d in %.2f s: %.1f frames per minute, %d thread%s, %.2f million rays per second%n",
+                    n, seconds, seconds > 0 ? 60 * n / seconds : 0, workers, workers == 1 ? "" : "s",
+                    seconds > 0 ? rays / seconds / 1e6 : 0);
+            if (plan.kind() == RenderPlan.Kind.GIF) {
+                err.printf(Locale.ROOT, "wrote    %s (%d frames at %s fps)%n", plan.output(), n, plan.animation().fps());
+            }
         }
         return Main.OK;
     }
@@ -330,21 +489,56 @@ public final class RenderCommand implements Callable<Integer> {
         return e.getMessage();
     }
 
+    /** The report of the scene's errors, written line by line as it is made, and their count. */
+    private void printErrors(SceneException e, PrintWriter err) {
+        try {
+            ErrorReport.write(e, err);
+            ErrorReport.writeWarnings(e.warnings(), e.warnings().size(), err);
+        } catch (IOException impossible) {
+            throw new UncheckedIOException(impossible); // a PrintWriter does not throw
+        }
+        long n = e.count();
+        err.println(n + (n == 1 ? " error" : " errors") + " in " + Printable.escape(scene.toString()));
+        err.flush();
+    }
+
+    /** The report of a scene's warnings (bounded as the errors are), written line by line. */
+    static void printWarnings(List<SceneError> warnings, long count, PrintWriter err) {
+        try {
+            ErrorReport.writeWarnings(warnings, count, err);
+        } catch (IOException impossible) {
+            throw new UncheckedIOException(impossible); // a PrintWriter does not throw
+        }
+        err.flush();
+    }
+
+    /**
+     * Why the output must not be written, or null: it is the scene file or a file the scene read
+     * (the same file by {@link Files#isSameFile}, whatever path or link names it), which the
+     * image would destroy.
+     */
+    private String outputClash(List<Path> inputs) {
+        if (!Files.exists(output)) {
+            return null;
+        }
+        for (int i = 0; i < inputs.size(); i++) {
+            Path input = inputs.get(i);
+            boolean same;
+            try {
+                same = Files.isSameFile(output, input);
+            } catch (IOException e) {
+                same = false; // an input that is gone cannot be overwritten
+            }
+            if (same) {
+                return "the output " + Printable.escape(output.toString()) + " is "
+                        + (i == 0 ? "the scene file itself" : "a file the scene reads (" + Printable.escape(input.toString()) + ")")
+                        + ": writing the image would destroy it; choose another output file";
+            }
+        }
+        return null;
+    }
+
     private RenderSettings override(RenderSettings r) {
-        if (width != null || height != null) {
-            r = r.withSize(width != null ? width : r.width(), height != null ? height : r.height());
-        }
-        if (depth != null) {
-            r = r.withDepth(depth);
-        }
-        if (samples != null || adaptive != null || maxSamples != null) {
-            r = r.withSampling(samples != null ? samples : r.samples(),
-                    adaptive != null ? adaptive : r.adaptiveThreshold(),
-                    maxSamples != null ? maxSamples : r.maxSamples());
-        }
-        if (cutoff != null) {
-            r = r.withCutoff(Cutoff.parse(cutoff));
-        }
-        return r;
+        return sharedOptions().overrides().apply(r);
     }
 }

@@ -41,7 +41,11 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
 
     /** The value of an expression, or null (reported). */
     Value eval(SceneLanguageParser.ExprContext e) {
-        return e == null ? null : visit(e);
+        if (e == null) {
+            return null;
+        }
+        names.evaluated(e.getStart(), e.getStop());
+        return visit(e);
     }
 
     private Span span(ParserRuleContext c) {
@@ -121,6 +125,9 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
 
     @Override
     public Value visitVectorExpr(SceneLanguageParser.VectorExprContext ctx) {
+        if (ctx.z == null) {
+            return pair(ctx);
+        }
         Value x = eval(ctx.x), y = eval(ctx.y), z = eval(ctx.z);
         if (x == null || y == null || z == null) {
             return null;
@@ -146,7 +153,20 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
         return new Value.ColorValue(new Rgb(x, y, z), span(ctx), channels);
     }
 
-    /** A number inside {@code <x, y, z>} or {@code rgb(r, g, b)}, or null (reported). */
+    /** {@code <u, v>}: a pair of numbers. */
+    private Value pair(SceneLanguageParser.VectorExprContext ctx) {
+        Value u = eval(ctx.x), v = eval(ctx.y);
+        if (u == null || v == null) {
+            return null;
+        }
+        Double a = component(u, "pair"), b = component(v, "pair");
+        if (a == null || b == null) {
+            return null;
+        }
+        return new Value.PairValue(a, b, span(ctx), List.of((Value.NumberValue) u, (Value.NumberValue) v));
+    }
+
+    /** A number inside {@code <x, y, z>}, {@code <u, v>} or {@code rgb(r, g, b)}, or null (reported). */
     private Double component(Value v, String of) {
         if (v instanceof Value.NumberValue n) {
             return n.value();
@@ -190,7 +210,7 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
     }
 
     /** The value {@code v} as written at {@code at}: a number keeps its text if {@code keepText} or it is a literal. */
-    private static Value withSpan(Value v, Span at, boolean keepText) {
+    static Value withSpan(Value v, Span at, boolean keepText) {
         if (v instanceof Value.NumberValue n) {
             return new Value.NumberValue(n.value(), at, n.literal());
         }
@@ -205,6 +225,9 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
         }
         if (v instanceof Value.NameValue nv) {
             return new Value.NameValue(nv.name(), at);
+        }
+        if (v instanceof Value.PairValue p) {
+            return new Value.PairValue(p.u(), p.v(), at, p.components());
         }
         Value.BlockValue b = (Value.BlockValue) v;
         return new Value.BlockValue(b.block(), at, b.scope());
@@ -238,9 +261,53 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
                 + ": a sign goes before a number, a vector or a colour");
     }
 
+    // A chain of operators of one level, 1 + 2 - 3 + ..., or of components, v.x.y, is a tree as
+    // deep as it is long, leaning left: it is evaluated down its left side without recursion.
+
     @Override
     public Value visitAddExpr(SceneLanguageParser.AddExprContext ctx) {
-        Value a = eval(ctx.left), b = eval(ctx.right);
+        return chain(ctx);
+    }
+
+    @Override
+    public Value visitMultiplyExpr(SceneLanguageParser.MultiplyExprContext ctx) {
+        return chain(ctx);
+    }
+
+    @Override
+    public Value visitComponentExpr(SceneLanguageParser.ComponentExprContext ctx) {
+        return chain(ctx);
+    }
+
+    /** The left operand of a node of a chain, or null for a node that is none. */
+    private static SceneLanguageParser.ExprContext left(SceneLanguageParser.ExprContext e) {
+        return e instanceof SceneLanguageParser.AddExprContext a ? a.left
+                : e instanceof SceneLanguageParser.MultiplyExprContext m ? m.left
+                : e instanceof SceneLanguageParser.ComponentExprContext c ? c.operand : null;
+    }
+
+    /** The value of a chain of additions, multiplications and components, from its innermost left operand up. */
+    private Value chain(SceneLanguageParser.ExprContext top) {
+        java.util.ArrayDeque<SceneLanguageParser.ExprContext> nodes = new java.util.ArrayDeque<>();
+        nodes.push(top);
+        SceneLanguageParser.ExprContext bottom = left(top);
+        while (left(bottom) != null) {
+            names.evaluated(bottom.getStart(), bottom.getStop()); // as eval() counts each part
+            nodes.push(bottom);
+            bottom = left(bottom);
+        }
+        Value v = eval(bottom);
+        while (!nodes.isEmpty()) {
+            SceneLanguageParser.ExprContext n = nodes.pop();
+            v = n instanceof SceneLanguageParser.AddExprContext a ? add(a, v)
+                    : n instanceof SceneLanguageParser.MultiplyExprContext m ? multiply(m, v)
+                    : component((SceneLanguageParser.ComponentExprContext) n, v);
+        }
+        return v;
+    }
+
+    private Value add(SceneLanguageParser.AddExprContext ctx, Value a) {
+        Value b = eval(ctx.right);
         if (a == null || b == null) {
             return null;
         }
@@ -264,9 +331,8 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
                 + (plus ? " (or two strings)" : ""));
     }
 
-    @Override
-    public Value visitMultiplyExpr(SceneLanguageParser.MultiplyExprContext ctx) {
-        Value a = eval(ctx.left), b = eval(ctx.right);
+    private Value multiply(SceneLanguageParser.MultiplyExprContext ctx, Value a) {
+        Value b = eval(ctx.right);
         if (a == null || b == null) {
             return null;
         }
@@ -348,9 +414,7 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
         return number(Math.pow(x, y), s);
     }
 
-    @Override
-    public Value visitComponentExpr(SceneLanguageParser.ComponentExprContext ctx) {
-        Value v = eval(ctx.operand);
+    private Value component(SceneLanguageParser.ComponentExprContext ctx, Value v) {
         if (v == null) {
             return null;
         }
@@ -571,13 +635,25 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
             Boolean v = condition(n.operand);
             return v == null ? null : !v;
         }
-        if (c instanceof SceneLanguageParser.AndConditionContext a) {
-            Boolean l = condition(a.left), r = condition(a.right);
-            return l == null || r == null ? null : l && r;
-        }
-        if (c instanceof SceneLanguageParser.OrConditionContext o) {
-            Boolean l = condition(o.left), r = condition(o.right);
-            return l == null || r == null ? null : l || r;
+        if (c instanceof SceneLanguageParser.AndConditionContext || c instanceof SceneLanguageParser.OrConditionContext) {
+            // a chain of and and or, evaluated down its left side without recursion (see chain)
+            java.util.ArrayDeque<SceneLanguageParser.ConditionContext> nodes = new java.util.ArrayDeque<>();
+            SceneLanguageParser.ConditionContext bottom = c;
+            while (bottom instanceof SceneLanguageParser.AndConditionContext
+                    || bottom instanceof SceneLanguageParser.OrConditionContext) {
+                nodes.push(bottom);
+                bottom = bottom instanceof SceneLanguageParser.AndConditionContext a ? a.left
+                        : ((SceneLanguageParser.OrConditionContext) bottom).left;
+            }
+            Boolean v = condition(bottom);
+            while (!nodes.isEmpty()) {
+                SceneLanguageParser.ConditionContext n = nodes.pop();
+                boolean and = n instanceof SceneLanguageParser.AndConditionContext;
+                Boolean r = condition(and ? ((SceneLanguageParser.AndConditionContext) n).right
+                        : ((SceneLanguageParser.OrConditionContext) n).right);
+                v = v == null || r == null ? null : and ? v && r : v || r;
+            }
+            return v;
         }
         if (c instanceof SceneLanguageParser.ParenConditionContext p) {
             return condition(p.inner);
@@ -619,6 +695,9 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
         }
         if (a instanceof Value.ColorValue x && b instanceof Value.ColorValue y) {
             return x.value().r() == y.value().r() && x.value().g() == y.value().g() && x.value().b() == y.value().b();
+        }
+        if (a instanceof Value.PairValue x && b instanceof Value.PairValue y) {
+            return x.u() == y.u() && x.v() == y.v();
         }
         if (a instanceof Value.StringValue x && b instanceof Value.StringValue y) {
             return x.value().equals(y.value());

@@ -10,6 +10,7 @@ import java.util.function.DoublePredicate;
 import java.util.function.Function;
 import java.util.function.Supplier;
 import java.util.stream.Collectors;
+import org.antlr.v4.runtime.ParserRuleContext;
 import org.antlr.v4.runtime.Token;
 import raytracer.geometry.GeometryRange;
 import raytracer.math.Rgb;
@@ -72,6 +73,9 @@ public final class Fields {
         /** The value written at {@code value}, or null (reported). */
         Value value(SceneLanguageParser.ValueContext value);
 
+        /** The value of the expression {@code e} (a field's value after its first), or null (reported). */
+        Value expr(SceneLanguageParser.ExprContext e);
+
         /** The value of a name after {@code material}: a variable's value, or the name of a material. */
         Value name(Token name);
 
@@ -107,10 +111,14 @@ public final class Fields {
         for (SceneLanguageParser.FieldContext v : block.field()) {
             Written current = new Written(v.key, new ArrayList<>());
             written.add(current);
-            List<SceneLanguageParser.ValueContext> list = v.value();
+            List<ParserRuleContext> list = new ArrayList<>(1 + v.more.size());
+            if (v.value() != null) {
+                list.add(v.value());
+            }
+            list.addAll(v.more);
             for (int i = 0; i < list.size(); i++) {
                 SceneLanguageParser.ExprContext e = list.get(i) instanceof SceneLanguageParser.ExprValueContext x
-                        ? x.expr() : null;
+                        ? x.expr() : list.get(i) instanceof SceneLanguageParser.ExprContext x ? x : null;
                 // Values are written side by side: a word among them that names no value is the
                 // next field's name (a misspelt one, as `radiu` in `radius 1 radiu 2`).
                 if (i > 0 && e instanceof SceneLanguageParser.NameExprContext name
@@ -133,7 +141,9 @@ public final class Fields {
                     // After `material`, a word is a material's name (or a value that holds one).
                     boolean namesMaterial = current.key().getType() == SceneLanguageParser.FIELD_KEYWORD;
                     current.values().add(namesMaterial && e instanceof SceneLanguageParser.NameExprContext name
-                            ? values.name(name.name) : values.value(list.get(i)));
+                            ? values.name(name.name)
+                            : list.get(i) instanceof SceneLanguageParser.ValueContext value ? values.value(value)
+                            : values.expr(e));
                 }
             }
         }
@@ -385,6 +395,38 @@ public final class Fields {
             result.add(vec.value());
         }
         return result;
+    }
+
+    /**
+     * A count along two axes: one whole number {@code N} for {@code N x N}, or a pair
+     * {@code <nu, nv>}; each in {@code [min, max]}; {@code {orElse, orElse}} when absent.
+     */
+    public int[] counts(String name, int orElse, int min, int max) {
+        return read(name, new int[] {orElse, orElse}, v -> {
+            double[] c;
+            if (v instanceof Value.NumberValue n) {
+                c = new double[] {n.value(), n.value()};
+            } else if (v instanceof Value.PairValue p) {
+                c = new double[] {p.u(), p.v()};
+            } else {
+                return mismatch(name, v, "a whole number or a pair <nu, nv>");
+            }
+            for (double d : c) {
+                if (d != Math.rint(d) || d < min || d > max) {
+                    return invalid(v, name + " must be whole numbers in [" + min + ", " + max + "], found "
+                            + text(v));
+                }
+            }
+            return new int[] {(int) c[0], (int) c[1]};
+        });
+    }
+
+    /** The text of a number or pair as messages quote it: a literal as written, a computed number as its value. */
+    private static String text(Value v) {
+        if (v instanceof Value.NumberValue n) {
+            return n.text();
+        }
+        return v instanceof Value.PairValue p ? p.show() : v.description();
     }
 
     /** A string field; {@code orElse} when absent (null makes the field required). */

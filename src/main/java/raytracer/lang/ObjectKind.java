@@ -1,6 +1,5 @@
 package raytracer.lang;
 
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Supplier;
@@ -31,11 +30,13 @@ public interface ObjectKind extends StatementKind {
     /**
      * What an object is built in.
      *
-     * @param baseDir  the folder against which relative file names (meshes) resolve
+     * @param files    where a statement reads the files the scene names (on this machine through
+     *                 an {@link raytracer.input.InputFiles}, which checks their kind and size and
+     *                 records them among the files the scene reads; or brought along)
      * @param children the objects of the nested statements, in file order (empty unless
      *                 {@link #acceptsChildren()}); those whose statements had errors are left out
      */
-    record Context(Path baseDir, List<SceneObject> children) {
+    record Context(SceneFiles files, List<SceneObject> children) {
         public Context {
             children = List.copyOf(children);
         }

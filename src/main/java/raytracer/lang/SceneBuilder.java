@@ -14,10 +14,12 @@ import java.util.Set;
 import org.antlr.v4.runtime.ParserRuleContext;
 import org.antlr.v4.runtime.Token;
 import org.antlr.v4.runtime.tree.ParseTree;
+import raytracer.input.InputException;
+import raytracer.input.Printable;
 import raytracer.scene.Frame;
 import raytracer.scene.Scene;
 import raytracer.scene.SceneObject;
-import raytracer.shading.DirectionalLight;
+import raytracer.shading.Light;
 import raytracer.shading.Material;
 
 /**
@@ -43,8 +45,49 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
     static final long MAX_STEPS = 10_000_000;
     /** The most macro calls inside one another. */
     static final int MAX_CALL_DEPTH = 100;
+    /** The most files included one inside another (beside the scene file). */
+    static final int MAX_INCLUDE_DEPTH = 100;
+    /** How the name of a file that may be included ends. */
+    static final String SCENE_SUFFIX = ".scene";
     /** Decimal steps ({@code 0 .. 1 step 0.1}) reach their end within this share of a step. */
     private static final double STEP_TOLERANCE = 1e-9;
+
+    /** The most evaluations of a whole scene: statements run and parts of values computed. */
+    static final long MAX_EVALUATIONS = 1_000_000_000;
+    /** The most objects of a whole scene, whatever the memory (a mesh counts its triangles). */
+    static final long MAX_OBJECTS = 100_000_000;
+    /**
+     * The memory an object takes, for the estimate of how many fit: about what a sphere takes in
+     * the scene and in the prepared render (its bounding-volume hierarchy), with a margin. A mesh
+     * counts one for each triangle, which takes less.
+     */
+    static final long BYTES_PER_OBJECT = 512;
+
+    /**
+     * The bounds of running a scene, which keep its time and memory bounded whatever its text:
+     * loop iterations and macro calls in all ({@link #MAX_STEPS}), evaluations in all
+     * ({@link #MAX_EVALUATIONS}), and objects (primitives: a mesh counts its triangles) made.
+     * Passing one is an error at the statement that passes it, and the scene stops being run.
+     *
+     * @param steps       the most loop iterations and macro calls
+     * @param evaluations the most statements run and parts of values computed
+     * @param objects     the most objects
+     */
+    record Limits(long steps, long evaluations, long objects) {
+
+        /**
+         * The limits of the program: the constants above, and as many objects as fit in the Java
+         * heap at {@link #BYTES_PER_OBJECT} each (at most {@link #MAX_OBJECTS}).
+         */
+        static Limits standard() {
+            return new Limits(MAX_STEPS, MAX_EVALUATIONS, objectsFor(Runtime.getRuntime().maxMemory()));
+        }
+
+        /** How many objects a heap of {@code maxMemory} bytes holds, a quarter of it kept for the rest. */
+        static long objectsFor(long maxMemory) {
+            return Math.min(MAX_OBJECTS, Math.max(1, maxMemory / 4 * 3 / BYTES_PER_OBJECT));
+        }
+    }
 
     /** Thrown to stop the build after an error that makes going on pointless (too many steps). */
     private static final class Stop extends RuntimeException {
@@ -62,9 +105,10 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
     private final Expressions expressions;
     private final Frame frame;
     private final SceneParser.Loader loader;
+    private final Limits limits;
 
     private final SceneSettings settings = new SceneSettings();
-    private final List<DirectionalLight> lights = new ArrayList<>();
+    private final List<Light> lights = new ArrayList<>();
     private final List<SceneObject> objects = new ArrayList<>();
 
     /** Setting statements, by keyword: where the first one is. */
@@ -76,10 +120,10 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
     private final Map<StatementKind, List<String>> fieldLists = new java.util.IdentityHashMap<>();
     /** The kinds of the statements run so far, by their keyword's token. */
     private final Map<Token, StatementKind> kinds = new java.util.IdentityHashMap<>();
-    /** Files read by includes, by their absolute path: each parsed once. */
-    private final Map<Path, SourceFile> included = new HashMap<>();
-    /** The files being included, outermost first, for the cycles. */
-    private final Deque<Path> including = new ArrayDeque<>();
+    /** Files read by includes, by their names among the scene's files: each parsed once. */
+    private final Map<String, SourceFile> included = new HashMap<>();
+    /** The files being included, innermost first, by their names among the scene's files, for the cycles. */
+    private final Deque<String> including = new ArrayDeque<>();
     private final Deque<String> includingNames = new ArrayDeque<>();
 
     // ------------------------------------------------------------------ the state of the run
@@ -94,11 +138,14 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
     private List<SceneObject> children;
     private int depth;
     private long steps;
+    private long evaluations;
+    private long made;
 
-    SceneBuilder(ErrorLog log, Frame frame, SceneParser.Loader loader) {
+    SceneBuilder(ErrorLog log, Frame frame, SceneParser.Loader loader, Limits limits) {
         this.log = log;
         this.frame = frame;
         this.loader = loader;
+        this.limits = limits;
         this.expressions = new Expressions(log, this);
         Scope root = Scope.root();
         root.define("pi", new Value.NumberValue(Math.PI, null, null), null, null);
@@ -111,13 +158,11 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
     Scene build(SourceFile topFile) {
         top = topFile;
         file = topFile;
-        if (topFile.path != null) {
-            including.push(absolute(topFile.path));
-            includingNames.push(topFile.name);
-        }
+        including.push(topFile.key);
+        includingNames.push(topFile.name);
         log.building(true);
         try {
-            for (ParseTree child : topFile.tree.children) {
+            for (ParseTree child : children(topFile.tree)) {
                 if (child instanceof ParserRuleContext item) {
                     log.anchor(item.getStart());
                     item(item);
@@ -180,8 +225,14 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
 
     // ------------------------------------------------------------------------------- items
 
+    /** The children of a node of the tree; none for a missing one, or one the parser left empty at an error. */
+    private static List<ParseTree> children(ParserRuleContext node) {
+        return node == null || node.children == null ? List.of() : node.children;
+    }
+
     /** Runs one item of a file or a body: a statement, a definition, a control or an unknown statement. */
     private void item(ParserRuleContext item) {
+        evaluated(item.getStart(), item.getStart());
         if (item instanceof SceneLanguageParser.ControlContext c) {
             control(c);
         } else if (file.intact(item)) {
@@ -197,7 +248,7 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
         Scope outer = scope;
         scope = inner;
         try {
-            for (ParseTree child : body.children) {
+            for (ParseTree child : children(body)) {
                 if (child instanceof ParserRuleContext item) {
                     item(item);
                 }
@@ -344,11 +395,35 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
         return null;
     }
 
-    /** Counts one loop iteration or macro call against {@link #MAX_STEPS}. */
+    /** Counts one loop iteration or macro call against {@link Limits#steps()}. */
     private void step(Token start, Token stop) {
-        if (++steps > MAX_STEPS) {
-            log.at(start, stop, "the scene runs more than " + MAX_STEPS + " loop iterations and macro calls in all: "
-                    + "stopped here");
+        if (++steps > limits.steps()) {
+            log.at(start, stop, "the scene runs more than " + limits.steps() + " loop iterations and macro calls in "
+                    + "all: stopped here");
+            throw new Stop();
+        }
+    }
+
+    /** Counts one statement run or part of a value computed against {@link Limits#evaluations()}. */
+    void evaluated(Token start, Token stop) {
+        if (++evaluations > limits.evaluations()) {
+            log.at(start, stop, "the scene runs more than " + limits.evaluations() + " statements and computations "
+                    + "in all: stopped here");
+            throw new Stop();
+        }
+    }
+
+    /**
+     * Counts {@code primitives} objects made by the statement of {@code keyword} (a mesh: its
+     * triangles) against {@link Limits#objects()}.
+     */
+    private void made(long primitives, Token keyword) {
+        made += primitives;
+        if (made > limits.objects()) {
+            long mb = Runtime.getRuntime().maxMemory() >> 20;
+            log.at(keyword, "the scene makes more than " + limits.objects() + " objects (a mesh counts its triangles)"
+                    + (limits.objects() < MAX_OBJECTS ? ", more than Java's memory of " + mb + " MB holds with their "
+                    + "render: give it more, e.g. java -Xmx8g -jar ..." : ": stopped here"));
             throw new Stop();
         }
     }
@@ -491,17 +566,28 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
             log.at(t, "include needs the name of a file");
             return;
         }
-        Path target;
+        if (!name.toLowerCase(java.util.Locale.ROOT).endsWith(SCENE_SUFFIX)) {
+            // Errors quote the lines of an included file: only a scene file is read as one, so that
+            // naming any other file (a password file) shows nothing of it.
+            log.at(t, "include reads scene files, whose names end in " + SCENE_SUFFIX + ": \"" + Printable.cut(name, 64)
+                    + "\" is not one");
+            return;
+        }
+        String key;
         try {
-            target = file.folder.resolve(name).normalize();
+            key = file.resolve(name);
         } catch (InvalidPathException e) {
             log.at(t, "invalid file name \"" + name + "\": " + e.getMessage());
             return;
         }
-        Path key = absolute(target);
         String display = displayName(file.name, name);
-        List<Path> open = new ArrayList<>(including);
+        List<String> open = new ArrayList<>(including);
         int at = open.indexOf(key);
+        if (at < 0 && including.size() > MAX_INCLUDE_DEPTH) {
+            log.at(t, "files are included more than " + MAX_INCLUDE_DEPTH + " deep: an included file may include "
+                    + "others, up to that depth");
+            throw new Stop();
+        }
         if (at >= 0) {
             List<String> names = new ArrayList<>(includingNames);
             List<String> cycle = new ArrayList<>(names.subList(0, at + 1));
@@ -519,8 +605,8 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
             SourceFile source = included.get(key);
             if (source == null) {
                 try {
-                    source = loader.load(target, display);
-                } catch (SceneParser.Unreadable e) {
+                    source = loader.load(key, display);
+                } catch (InputException | InvalidPathException e) {
                     log.chain(before);
                     log.at(t, "cannot read the included file \"" + name + "\": " + e.getMessage());
                     return;
@@ -532,9 +618,11 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
             including.push(key);
             includingNames.push(display);
             try {
-                for (ParseTree child : source.tree.children) {
-                    if (child instanceof ParserRuleContext item) {
-                        item(item);
+                if (source.tree != null) {
+                    for (ParseTree child : children(source.tree)) {
+                        if (child instanceof ParserRuleContext item) {
+                            item(item);
+                        }
                     }
                 }
             } finally {
@@ -573,15 +661,6 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
         }
     }
 
-    private static Path absolute(Path p) {
-        Path a = p.toAbsolutePath().normalize();
-        try {
-            return a.toRealPath();
-        } catch (java.io.IOException | SecurityException e) {
-            return a;
-        }
-    }
-
     /** The name of a material definition, or null for any other statement. */
     private static Token materialName(ParserRuleContext s) {
         return s instanceof SceneLanguageParser.DefinitionContext d && d.name != null
@@ -611,7 +690,7 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
             // A repeated setting is checked all the same, into settings that are thrown away.
             setting.build(fields(k, st), first ? settings : new SceneSettings());
         } else if (k instanceof LightKind light) {
-            DirectionalLight l = light.build(fields(k, st));
+            Light l = light.build(fields(k, st));
             if (l != null) {
                 lights.add(l);
             }
@@ -680,7 +759,7 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
             scope = scope.child();
             kind = null;
             try {
-                for (ParseTree child : st.block.children) {
+                for (ParseTree child : children(st.block)) {
                     if (child instanceof SceneLanguageParser.StatementContext || child instanceof SceneLanguageParser.ControlContext) {
                         item((ParserRuleContext) child);
                     }
@@ -694,7 +773,12 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
         } else {
             noChildren(k.displayName(), st.block);
         }
-        return k.build(f, new ObjectKind.Context(file.folder, kids));
+        SceneObject o = k.build(f, new ObjectKind.Context(file.files, kids));
+        if (o != null) {
+            // a group's own cost; its children were counted as they were made
+            made(k.acceptsChildren() ? 1 : Math.max(1, o.shape().primitiveCount()), st.keyword);
+        }
+        return o;
     }
 
     /** Reports each statement nested in the block of a statement that takes none. */
@@ -794,6 +878,11 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
     }
 
     @Override
+    public Value expr(SceneLanguageParser.ExprContext e) {
+        return expressions.eval(e);
+    }
+
+    @Override
     public Value name(Token name) {
         Span s = Span.of(name, log.chain());
         Scope.Binding b = scope.lookup(name.getText());
@@ -804,16 +893,7 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
         if (v == null) {
             return null;
         }
-        if (v instanceof Value.NameValue n) {
-            return new Value.NameValue(n.name(), s);
-        }
-        if (v instanceof Value.BlockValue block) {
-            return new Value.BlockValue(block.block(), s, block.scope());
-        }
-        return v instanceof Value.NumberValue n ? new Value.NumberValue(n.value(), s, n.literal())
-                : v instanceof Value.VectorValue x ? new Value.VectorValue(x.value(), s)
-                : v instanceof Value.ColorValue c ? new Value.ColorValue(c.value(), s, null)
-                : new Value.StringValue(((Value.StringValue) v).value(), s);
+        return Expressions.withSpan(v, s, true);
     }
 
     @Override

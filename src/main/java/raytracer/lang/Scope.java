@@ -113,12 +113,19 @@ final class Scope {
         return null;
     }
 
-    /** Every name visible here (for spelling suggestions). */
+    /** The most names {@link #visibleNames()} gives: a spelling suggestion looks among these. */
+    static final int MAX_SUGGESTED = 10_000;
+
+    /**
+     * The names visible here, for spelling suggestions: the innermost first, at most
+     * {@link #MAX_SUGGESTED} of them (so that the suggestions of many misspelt names in a scene of
+     * very many names cost time in proportion to the scene).
+     */
     List<String> visibleNames() {
         List<String> names = new ArrayList<>();
         int limit = Integer.MAX_VALUE;
-        for (Scope s = this; s != null; s = s.parent) {
-            for (int i = 0; i < Math.min(limit, s.bindings.size()); i++) {
+        for (Scope s = this; s != null && names.size() < MAX_SUGGESTED; s = s.parent) {
+            for (int i = Math.min(limit, s.bindings.size()) - 1; i >= 0 && names.size() < MAX_SUGGESTED; i--) {
                 names.add(s.bindings.get(i).name());
             }
             limit = s.parentLimit;

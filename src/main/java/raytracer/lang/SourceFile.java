@@ -1,5 +1,6 @@
 package raytracer.lang;
 
+import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.util.Collections;
 import java.util.HashMap;
@@ -13,41 +14,114 @@ import org.antlr.v4.runtime.tree.ParseTree;
 
 /**
  * One parsed file of a scene (the scene file, or a file it includes): its name as errors give it,
- * where it is, its parse tree, which parts of the tree have a syntax error, and where each name is
- * first defined in it (for the messages about a name used before its definition). Immutable
- * after construction.
+ * its name among the scene's files and the files it reads (relative to its own folder), its parse
+ * tree, which parts of the tree have a syntax error, and where each name is first defined in it
+ * (for the messages about a name used before its definition). Immutable after construction.
  */
 final class SourceFile {
 
     /** The name errors give ({@code scenes/materials.scene}). */
     final String name;
-    /** The file, or null for a text that is not (yet) a file. */
-    final Path path;
-    /** The folder against which its includes and meshes resolve. */
-    final Path folder;
+    /**
+     * Its name among the scene's files ({@link SceneFiles}): relative to the scene file's folder,
+     * normalized ({@code lib/materials.scene}); the scene file's own file name for the scene file.
+     */
+    final String key;
+    /** The files its includes and meshes name, resolved against its folder. */
+    final SceneFiles files;
+    /** Its parse tree; null when the text was not parsed (nested too deeply). */
     final SceneLanguageParser.SceneContext tree;
     private final Set<ParseTree> broken;
     /** The first definition in the file of each name: lets, loop variables, macros and their parameters. */
     private final Map<String, Token> names = new HashMap<>();
     /** The first definition in the file of each material. */
     private final Map<String, Token> materials = new HashMap<>();
+    /** The folder of {@link #key} among the scene's files, or null for the scene file's folder. */
+    private final Path folder;
 
-    SourceFile(String name, Path path, Path folder, SceneLanguageParser.SceneContext tree) {
+    /**
+     * @param name  the name errors give
+     * @param key   its name among {@code scene}, the scene's files
+     * @param scene the scene's files, by their names relative to the scene file's folder
+     * @param tree  its parse tree, or null
+     */
+    SourceFile(String name, String key, SceneFiles scene, SceneLanguageParser.SceneContext tree) {
         this.name = name;
-        this.path = path;
-        this.folder = folder;
+        this.key = key;
+        this.folder = parent(key);
+        this.files = folder == null ? scene : (n, limit) -> scene.read(resolve(n), limit);
         this.tree = tree;
         Set<ParseTree> b = Collections.newSetFromMap(new IdentityHashMap<>());
-        scan(tree, b);
+        if (tree != null) {
+            scan(tree, b);
+        }
         this.broken = b;
     }
 
-    /** Marks the broken nodes (a syntax error in them) and records the definitions; true if {@code t} is broken. */
-    private boolean scan(ParseTree t, Set<ParseTree> b) {
-        if (t instanceof ErrorNode) {
-            return true;
+    /**
+     * The name among the scene's files of the file this one calls {@code name}: resolved against
+     * this file's folder and normalized ({@code ../x.scene} from {@code lib/a.scene} is
+     * {@code x.scene}); an absolute name stands for itself.
+     *
+     * @throws InvalidPathException if {@code name} is no valid path
+     */
+    String resolve(String name) {
+        Path p = Path.of(name);
+        return (folder == null || p.isAbsolute() ? p : folder.resolve(p)).normalize().toString();
+    }
+
+    private static Path parent(String key) {
+        try {
+            return Path.of(key).getParent();
+        } catch (InvalidPathException e) {
+            return null;
         }
-        boolean bad = t instanceof ParserRuleContext c && c.exception != null;
+    }
+
+    /** Marks the broken nodes (a syntax error in them) and records the definitions; true if {@code t} is broken. */
+    private void scan(ParseTree root, Set<ParseTree> b) {
+        // Depth first, without recursion (a chain of a thousand operators is a tree as deep): a
+        // node's definition is recorded on the way down, so in file order; whether it is broken is
+        // known on the way up.
+        java.util.ArrayDeque<Visit> stack = new java.util.ArrayDeque<>();
+        stack.push(new Visit(root));
+        define(root);
+        while (!stack.isEmpty()) {
+            Visit v = stack.peek();
+            if (v.next < v.node.getChildCount()) {
+                ParseTree child = v.node.getChild(v.next++);
+                if (child instanceof ErrorNode) {
+                    v.bad = true;
+                } else {
+                    define(child);
+                    stack.push(new Visit(child));
+                }
+                continue;
+            }
+            stack.pop();
+            if (v.bad) {
+                b.add(v.node);
+                if (!stack.isEmpty()) {
+                    stack.peek().bad = true;
+                }
+            }
+        }
+    }
+
+    /** A node being scanned: the next child to visit, and whether a syntax error was found in it. */
+    private static final class Visit {
+        final ParseTree node;
+        int next;
+        boolean bad;
+
+        Visit(ParseTree node) {
+            this.node = node;
+            this.bad = node instanceof ParserRuleContext c && c.exception != null;
+        }
+    }
+
+    /** Records the definition a node makes, if it is the first of its name in the file. */
+    private void define(ParseTree t) {
         if (t instanceof SceneLanguageParser.LetControlContext let && let.name != null) {
             names.putIfAbsent(let.name.getText(), let.name);
         } else if (t instanceof SceneLanguageParser.ForControlContext f && f.variable != null) {
@@ -58,13 +132,6 @@ final class SourceFile {
                 && StatementKinds.find(d.keyword.getText(), null) instanceof MaterialKind) {
             materials.putIfAbsent(d.name.getText(), d.name);
         }
-        for (int i = 0; i < t.getChildCount(); i++) {
-            bad |= scan(t.getChild(i), b);
-        }
-        if (bad) {
-            b.add(t);
-        }
-        return bad;
     }
 
     /** Whether a subtree parsed without a syntax error. */

@@ -9,15 +9,19 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import raytracer.lang.statements.AmbientStatement;
+import raytracer.lang.statements.AreaLightStatement;
 import raytracer.lang.statements.BackgroundStatement;
 import raytracer.lang.statements.CameraStatement;
 import raytracer.lang.statements.DirectionalLightStatement;
+import raytracer.lang.statements.AnimationStatement;
 import raytracer.lang.statements.ImageStatement;
 import raytracer.lang.statements.MaterialStatement;
 import raytracer.lang.statements.MeshStatement;
 import raytracer.lang.statements.PlaneStatement;
+import raytracer.lang.statements.PointLightStatement;
 import raytracer.lang.statements.RenderStatement;
 import raytracer.lang.statements.SphereStatement;
+import raytracer.lang.statements.SpotLightStatement;
 import raytracer.lang.statements.TriangleStatement;
 
 /**
@@ -36,9 +40,13 @@ public final class StatementKinds {
             new ImageStatement(),
             new CameraStatement(),
             new RenderStatement(),
+            new AnimationStatement(),
             new AmbientStatement(),
             new BackgroundStatement(),
             new DirectionalLightStatement(),
+            new PointLightStatement(),
+            new SpotLightStatement(),
+            new AreaLightStatement(),
             new MaterialStatement(),
             new SphereStatement(),
             new PlaneStatement(),

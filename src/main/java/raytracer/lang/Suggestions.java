@@ -6,6 +6,9 @@ import java.util.Locale;
 /** Spelling suggestions for misspelt words, and lists of words in messages. Stateless; thread-safe. */
 final class Suggestions {
 
+    /** The longest word for which a suggestion is looked for. */
+    static final int MAX_LENGTH = 64;
+
     private Suggestions() {
     }
 
@@ -23,17 +26,23 @@ final class Suggestions {
      * for words of up to five letters and two edits for longer ones, otherwise null.
      */
     static String closest(String word, Collection<String> known) {
+        if (word.length() > MAX_LENGTH) {
+            return null; // no one misspells a word this long; and the distance costs its length squared
+        }
         String best = null;
         int bestDistance = Integer.MAX_VALUE;
         String w = word.toLowerCase(Locale.ROOT);
+        int allowed = word.length() <= 5 ? 1 : 2;
         for (String k : known) {
+            if (Math.abs(k.length() - w.length()) > allowed) {
+                continue; // at least that many edits apart
+            }
             int d = distance(w, k.toLowerCase(Locale.ROOT));
             if (d < bestDistance || (d == bestDistance && best != null && k.compareTo(best) < 0)) {
                 best = k;
                 bestDistance = d;
             }
         }
-        int allowed = word.length() <= 5 ? 1 : 2;
         return best != null && bestDistance <= allowed ? best : null;
     }
 

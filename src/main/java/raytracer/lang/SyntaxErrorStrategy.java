@@ -12,7 +12,9 @@ import org.antlr.v4.runtime.Parser;
 import org.antlr.v4.runtime.RecognitionException;
 import org.antlr.v4.runtime.RuleContext;
 import org.antlr.v4.runtime.Token;
+import org.antlr.v4.runtime.atn.ATN;
 import org.antlr.v4.runtime.atn.ATNState;
+import org.antlr.v4.runtime.atn.RuleTransition;
 import org.antlr.v4.runtime.misc.IntervalSet;
 
 /**
@@ -70,6 +72,15 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
     /** Words that people write for numbers the language does not have. */
     private static final Set<String> NON_NUMBERS = Set.of("nan", "inf", "infinity");
 
+    private static final IntervalSet EMPTY = readOnly(new IntervalSet());
+
+    private static IntervalSet readOnly(IntervalSet s) {
+        s.setReadonly(true);
+        return s;
+    }
+
+    /** The recovery sets computed so far, by context (see {@link #getErrorRecoverySet}). */
+    private final java.util.Map<RuleContext, IntervalSet> recoverySets = new java.util.IdentityHashMap<>();
     private boolean ignoreEndOfFile;
     private RuleContext lastErrorContext;
     private Token lastNonNumber;
@@ -134,6 +145,34 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
         super.recover(recognizer, e);
     }
 
+    /**
+     * ANTLR's recovery set (the tokens that may follow each rule being parsed, up the stack),
+     * kept for each context: the set of a context is its own follow and its parent's set, so that
+     * the errors of a deeply nested block do not each walk the whole stack again.
+     */
+    @Override
+    protected IntervalSet getErrorRecoverySet(Parser recognizer) {
+        ATN atn = recognizer.getInterpreter().atn;
+        java.util.ArrayDeque<RuleContext> missing = new java.util.ArrayDeque<>();
+        RuleContext c = recognizer.getContext();
+        while (c != null && c.invokingState >= 0 && !recoverySets.containsKey(c)) {
+            missing.push(c);
+            c = c.parent;
+        }
+        IntervalSet set = c != null && c.invokingState >= 0 ? recoverySets.get(c) : EMPTY;
+        while (!missing.isEmpty()) {
+            RuleContext m = missing.pop();
+            RuleTransition rt = (RuleTransition) atn.states.get(m.invokingState).transition(0);
+            IntervalSet s = new IntervalSet(set);
+            s.addAll(atn.nextTokens(rt.followState));
+            s.remove(Token.EPSILON);
+            s.setReadonly(true);
+            recoverySets.put(m, s);
+            set = s;
+        }
+        return set;
+    }
+
     @Override
     protected void reportNoViableAlternative(Parser parser, NoViableAltException e) {
         report(parser, e.getOffendingToken(), e.getExpectedTokens(), e);
@@ -180,10 +219,11 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
             return;
         }
         RuleContext context = parser.getContext();
-        if (context == lastErrorContext && context instanceof SceneLanguageParser.ExprContext) {
+        RuleContext expression = expression(context);
+        if (expression == lastErrorContext && expression instanceof SceneLanguageParser.ExprContext) {
             return; // one error per vector or rgb(): "<0 0 0>" misses two commas but is one mistake
         }
-        lastErrorContext = context;
+        lastErrorContext = expression;
         Token previous = parser.getInputStream().LT(-1);
         if (previous != null && previous == lastNonNumber) {
             return; // recovery took the word for a field name missing its value: already reported
@@ -226,7 +266,20 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
         return null;
     }
 
-    private static String hint(RuleContext context) {
+    /**
+     * The expression a context is part of: itself, or for an operand not yet begun (an
+     * {@code ExprContext} before its alternative is chosen) the expression it is an operand of.
+     */
+    private static RuleContext expression(RuleContext context) {
+        RuleContext c = context;
+        while (c != null && c.getClass() == SceneLanguageParser.ExprContext.class && c.parent != null) {
+            c = c.parent;
+        }
+        return c;
+    }
+
+    private static String hint(RuleContext rule) {
+        RuleContext context = expression(rule);
         if (context instanceof SceneLanguageParser.VectorExprContext) {
             return " (a vector is written <x, y, z>)";
         }
@@ -257,6 +310,11 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
         for (int type : CONTROL_KEYWORDS) {
             rest.remove(type); // left unsaid, as the keywords of nested statements: "a statement", "a field name"
         }
+        if (expression(parser.getContext()) instanceof SceneLanguageParser.VectorExprContext
+                && rest.contains(SceneLanguageLexer.COMMA)) {
+            // After <x, y the '>' of a pair <u, v> could come too; a vector, the common case, wants its ','.
+            rest.remove(SceneLanguageLexer.RANGLE);
+        }
         boolean statements = true;
         for (int type : KEYWORDS) {
             statements &= expected.contains(type);
@@ -284,7 +342,7 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
                 && expected.contains(SceneLanguageLexer.LPAREN) && expected.contains(SceneLanguageLexer.IDENT);
         if (!values && expression) {
             // An operand: inside a vector or an rgb(), a number (as the language always said), else a value.
-            RuleContext c = parser.getContext();
+            RuleContext c = expression(parser.getContext());
             boolean component = c instanceof SceneLanguageParser.VectorExprContext
                     || c instanceof SceneLanguageParser.RgbExprContext;
             parts.add(component ? "a number" : "a value");

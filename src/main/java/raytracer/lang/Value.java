@@ -63,6 +63,26 @@ sealed interface Value {
     }
 
     /**
+     * {@code <u, v>}: two numbers, such as the cells of an area light, or a pair computed from
+     * one.
+     *
+     * @param components the two numbers, each with its own span (so that a bad one can be named)
+     */
+    record PairValue(double u, double v, Span span, List<NumberValue> components) implements Value {
+        public PairValue {
+            components = List.copyOf(components);
+        }
+
+        public String description() {
+            return "a pair <u, v>";
+        }
+
+        public String show() {
+            return "<" + components.get(0).text() + ", " + components.get(1).text() + ">";
+        }
+    }
+
+    /**
      * {@code rgb(r, g, b)}, {@code #rrggbb} or a colour computed from them.
      *
      * @param channels for {@code rgb(r, g, b)} written in place, the three channels' values (so

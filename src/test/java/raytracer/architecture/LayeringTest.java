@@ -24,29 +24,45 @@ import org.junit.jupiter.api.Test;
 class LayeringTest {
 
     private static final Path MAIN = Path.of("src/main/java/raytracer");
+    /** The Spark job, built only by the cluster profile: a layer above all others but the window. */
+    private static final Path CLUSTER = Path.of("src/cluster/java/raytracer");
 
     /** For each package, the project packages it may use. */
     private static final Map<String, Set<String>> ALLOWED = Map.ofEntries(
             Map.entry("math", Set.of()),
+            Map.entry("input", Set.of()),
             Map.entry("geometry", Set.of("math")),
             Map.entry("shading", Set.of("math")),
             Map.entry("scene", Set.of("math", "geometry", "shading")),
-            Map.entry("mesh", Set.of("math", "geometry")),
+            Map.entry("mesh", Set.of("math", "geometry", "input")),
             Map.entry("accel", Set.of("math", "geometry")),
-            Map.entry("lang", Set.of("math", "geometry", "shading", "scene", "mesh")),
+            Map.entry("lang", Set.of("math", "geometry", "shading", "scene", "mesh", "input")),
             Map.entry("render", Set.of("math", "geometry", "shading", "scene", "accel")),
             Map.entry("image", Set.of("render")),
-            Map.entry("accuracy", Set.of("math", "geometry", "shading", "scene", "mesh", "lang", "render", "image")),
-            Map.entry("ui", Set.of("math", "geometry", "shading", "scene", "lang", "render", "image")),
+            Map.entry("accuracy", Set.of("math", "geometry", "shading", "scene", "mesh", "lang", "render", "image",
+                    "input")),
+            Map.entry("ui", Set.of("math", "geometry", "shading", "scene", "lang", "render", "image", "input")),
             Map.entry("cli", Set.of("math", "geometry", "shading", "scene", "mesh", "accel", "lang", "render",
-                    "image", "accuracy", "ui")));
+                    "image", "accuracy", "ui", "input")),
+            Map.entry("cluster", Set.of("math", "geometry", "shading", "scene", "mesh", "accel", "lang", "render",
+                    "image", "cli", "input")));
 
     private static final Pattern PROJECT_REF = Pattern.compile("\\braytracer\\.([a-z]+)\\.");
 
     private static List<Path> sources() throws IOException {
-        try (Stream<Path> s = Files.walk(MAIN)) {
-            return s.filter(p -> p.toString().endsWith(".java")).sorted().toList();
+        List<Path> all = new ArrayList<>();
+        for (Path root : List.of(MAIN, CLUSTER)) {
+            if (Files.isDirectory(root)) {
+                try (Stream<Path> s = Files.walk(root)) {
+                    all.addAll(s.filter(p -> p.toString().endsWith(".java")).sorted().toList());
+                }
+            }
         }
+        return all;
+    }
+
+    private static Path rootOf(Path source) {
+        return source.startsWith(CLUSTER) ? CLUSTER : MAIN;
     }
 
     /** The source without its comments (a Javadoc link to another layer is no dependency). */
@@ -55,7 +71,18 @@ class LayeringTest {
     }
 
     private static String packageOf(Path source) {
-        return MAIN.relativize(source).getName(0).toString();
+        return rootOf(source).relativize(source).getName(0).toString();
+    }
+
+    @Test
+    void theClusterCodeLivesOnlyInItsOwnSourceFolderAndSparkOnlyInItsProfile() throws IOException {
+        assertEquals(false, Files.exists(MAIN.resolve("cluster")), "the desktop sources hold no cluster package");
+        // The desktop build has no Spark: the dependency is declared inside the cluster profile only.
+        String pom = Files.readString(Path.of("pom.xml"));
+        int profiles = pom.indexOf("<profiles>");
+        assertEquals(true, profiles > 0 && pom.indexOf("spark-core") > profiles, "Spark is declared in a profile");
+        int cluster = pom.indexOf("<id>cluster</id>");
+        assertEquals(true, cluster > 0 && pom.indexOf("spark-core") > cluster, "Spark is declared in the cluster profile");
     }
 
     @Test
@@ -64,7 +91,7 @@ class LayeringTest {
         Set<String> seen = new TreeSet<>();
         for (Path source : sources()) {
             String pkg = packageOf(source);
-            if (source.getParent().equals(MAIN)) {
+            if (source.getParent().equals(rootOf(source))) {
                 continue;
             }
             seen.add(pkg);
@@ -77,7 +104,7 @@ class LayeringTest {
             while (m.find()) {
                 String used = m.group(1);
                 if (!used.equals(pkg) && !allowed.contains(used)) {
-                    violations.add(MAIN.relativize(source) + " uses raytracer." + used);
+                    violations.add(source + " uses raytracer." + used);
                 }
             }
         }
@@ -87,17 +114,21 @@ class LayeringTest {
     }
 
     @Test
-    void onlyTheSceneLanguageTouchesAntlrAndOnlyTheWindowTouchesSwing() throws IOException {
+    void onlyTheSceneLanguageTouchesAntlrOnlyTheWindowSwingAndOnlyTheClusterSpark() throws IOException {
         List<String> violations = new ArrayList<>();
         for (Path source : sources()) {
             String pkg = packageOf(source);
             String text = code(source);
             if (!pkg.equals("lang") && text.contains("org.antlr")) {
-                violations.add(MAIN.relativize(source) + " uses ANTLR");
+                violations.add(source + " uses ANTLR");
             }
             if (!pkg.equals("ui") && (text.contains("javax.swing") || text.contains("com.formdev")
                     || text.contains("org.fife") || text.contains("java.awt.event"))) {
-                violations.add(MAIN.relativize(source) + " uses Swing");
+                violations.add(source + " uses Swing");
+            }
+            if (!pkg.equals("cluster") && (text.contains("org.apache.spark") || text.contains("org.apache.hadoop")
+                    || text.contains("scala."))) {
+                violations.add(source + " uses Spark");
             }
         }
         assertEquals(List.of(), violations);

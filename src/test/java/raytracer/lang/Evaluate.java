@@ -49,7 +49,7 @@ final class Evaluate {
         if (parser.getCurrentToken().getType() != org.antlr.v4.runtime.Token.EOF) {
             throw new AssertionError("not one expression: " + expression + " (stops at '" + parser.getCurrentToken().getText() + "')");
         }
-        SceneBuilder names = new SceneBuilder(log, frame, null);
+        SceneBuilder names = new SceneBuilder(log, frame, null, SceneBuilder.Limits.standard());
         Value v = new Expressions(log, names).eval(e);
         return new Result(v, errors(log));
     }

@@ -45,7 +45,7 @@ class FlagFieldsTest {
         parser.setErrorHandler(new SyntaxErrorStrategy());
         SceneLanguageParser.BlockStatementContext s =
                 (SceneLanguageParser.BlockStatementContext) parser.scene().statement(0);
-        SceneBuilder values = new SceneBuilder(log, Frame.STILL, null);
+        SceneBuilder values = new SceneBuilder(log, Frame.STILL, null, SceneBuilder.Limits.standard());
         Fields f = new Fields("sphere", s.keyword, s.block(), List.of("radius"), List.of("open"), values, values, log);
         return new Read(f, log.sorted().stream().map(e -> e.line() + ":" + e.column() + ": " + e.message()).toList());
     }

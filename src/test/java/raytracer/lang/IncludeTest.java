@@ -37,7 +37,7 @@ class IncludeTest {
                 + "sphere { center <0, 0, 0>  radius r  material stone }\n");
         Scene s = SceneParser.parse(main);
         assertEquals(0.5, ((Sphere) s.objects().get(0).shape()).radius());
-        assertEquals(0.5, s.objects().get(0).material().kd());
+        assertEquals(0.5, ((raytracer.shading.WhittedMaterial) s.objects().get(0).material()).kd());
     }
 
     @Test
@@ -165,5 +165,97 @@ class IncludeTest {
         assertEquals("in " + dir.resolve("bad.scene") + ":1:35: radius must be positive, found -1", seen.message());
         assertEquals(e, e.seenFrom(e.file()));
         assertEquals(null, e.seenFrom("other.scene"));
+    }
+
+    // ------------------------------------------------------- read as the scene file is read
+
+    private static boolean mkfifo(Path p) {
+        try {
+            Process mk = new ProcessBuilder("mkfifo", p.toString()).redirectErrorStream(true).start();
+            return mk.waitFor() == 0 && Files.exists(p);
+        } catch (IOException e) {
+            return false;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return false;
+        }
+    }
+
+    @Test
+    void anIncludedFileIsCheckedAsTheSceneFileIs() throws Exception {
+        // larger than a scene file may be: refused from its size, before it is read (a sparse file)
+        try (java.io.RandomAccessFile f = new java.io.RandomAccessFile(dir.resolve("big.scene").toFile(), "rw")) {
+            f.setLength(SceneParser.MAX_FILE_BYTES + 1);
+        }
+        Files.write(dir.resolve("latin1.scene"), new byte[] {'l', 'e', 't', ' ', 'x', ' ', '=', ' ', '1', (byte) 0xe9});
+        Path main = write("main.scene", "include \"big.scene\"\ninclude \"latin1.scene\"\n");
+        assertEquals(List.of("1:9: cannot read the included file \"big.scene\": it is 16.0 MiB, more than the 16 MiB a "
+                        + "scene file may have",
+                "2:9: cannot read the included file \"latin1.scene\": not a text file in UTF-8"),
+                errors(main).stream().map(x -> x.line() + ":" + x.column() + ": " + x.message()).toList());
+    }
+
+    @Test
+    void aNamedPipeIsNotOpenedAsAnIncludedFile() throws Exception {
+        Path fifo = dir.resolve("pipe.scene");
+        org.junit.jupiter.api.Assumptions.assumeTrue(mkfifo(fifo), "cannot make a named pipe here");
+        // Reading it would wait for a writer forever: its kind is checked before it is opened.
+        Path main = write("main.scene", "include \"pipe.scene\"\n");
+        assertEquals(List.of("cannot read the included file \"pipe.scene\": it is a named pipe (FIFO), not a regular file"),
+                errors(main).stream().map(SceneError::message).toList());
+    }
+
+    @Test
+    void theFilesReadAreTheSceneFileItsIncludesAndTheirMeshes() throws Exception {
+        write("lib/cube.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        write("lib/objects.scene", "mesh { file \"cube.obj\" }\ninclude \"../sizes.scene\"\n");
+        write("sizes.scene", "let r = 0.5\n");
+        Path main = write("main.scene", "include \"lib/objects.scene\"\nsphere { center <0, 0, 0>  radius r }\n");
+        SceneParser.Parsed p = SceneParser.parseFile(main);
+        assertEquals(2, p.scene().objects().size());
+        assertEquals(List.of(main, dir.resolve("lib/objects.scene"), dir.resolve("lib/cube.obj"), dir.resolve("sizes.scene")),
+                p.files());
+    }
+
+    @Test
+    void aSceneAndTheFilesItIncludesTravelAsDataAndBuildWhereNoneOfThemIs() throws Exception {
+        write("lib/cube.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        write("lib/objects.scene", "mesh { file \"cube.obj\" }\ninclude \"../sizes.scene\"\n");
+        write("sizes.scene", "let r = 0.5 + clock\n");
+        Path main = write("main.scene", "animation { frames 3 }\ninclude \"lib/objects.scene\"\n"
+                + "sphere { center <0, 0, 0>  radius r }\n");
+        SceneSource source = SceneSource.read(main);
+        for (int k = 1; k <= 3; k++) {
+            source.scene(new raytracer.scene.Frame(k, 3));
+        }
+        // every file read, by its name relative to the scene's folder, whoever includes it
+        assertEquals(List.of("lib/objects.scene", "lib/cube.obj", "sizes.scene"), List.copyOf(source.files().keySet()));
+        SceneSource shipped = SceneSource.of(source.text(), source.fileName(), source.files());
+        for (String f : List.of("lib/cube.obj", "lib/objects.scene", "sizes.scene", "main.scene")) {
+            Files.delete(dir.resolve(f));
+        }
+        Scene last = shipped.scene(new raytracer.scene.Frame(3, 3));
+        assertEquals(2, last.objects().size());
+        assertEquals(1, ((raytracer.geometry.TriangleMesh) last.objects().get(0).shape()).triangleCount());
+        assertEquals(1.5, ((Sphere) last.objects().get(1).shape()).radius()); // 0.5 + clock, clock 1 at the last frame
+        // a file that did not travel is not there
+        SceneException e = assertThrows(SceneException.class,
+                () -> SceneSource.of("include \"other.scene\"", "x.scene", source.files()).scene(raytracer.scene.Frame.STILL));
+        assertEquals("cannot read the included file \"other.scene\": no such file", e.errors().get(0).message());
+    }
+
+    @Test
+    void onlyAFileNamedLikeASceneFileIsIncludedSoThatNoOtherFileIsQuoted() throws Exception {
+        // An included file's errors quote its lines: a file of secrets named by a scene would be shown.
+        write("secret.txt", "root:$6$hash:19000:0:99999:7:::\n");
+        Path main = write("main.scene", "include \"secret.txt\"\n");
+        List<SceneError> e = errors(main);
+        assertEquals(List.of("include reads scene files, whose names end in .scene: \"secret.txt\" is not one"),
+                e.stream().map(SceneError::message).toList());
+        assertEquals(main.toString(), e.get(0).file());
+        // and it is not even read
+        SceneSource source = SceneSource.read(main);
+        assertThrows(SceneException.class, () -> source.scene(raytracer.scene.Frame.STILL));
+        assertEquals(java.util.Map.of(), source.files());
     }
 }

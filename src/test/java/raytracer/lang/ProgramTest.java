@@ -54,7 +54,7 @@ class ProgramTest {
                 """);
         assertEquals(List.of(new Vec3(1, -0.5, -3)), centers(s));
         assertEquals(List.of(0.5), radii(s));
-        assertEquals(0.8 * 0.9, s.objects().get(0).material().color().g(), 0.0);
+        assertEquals(0.8 * 0.9, ((raytracer.shading.WhittedMaterial) s.objects().get(0).material()).color().g(), 0.0);
     }
 
     @Test

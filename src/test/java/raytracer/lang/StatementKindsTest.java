@@ -84,10 +84,10 @@ class StatementKindsTest {
     @Test
     void theVocabularyIsTheRegistrys() {
         assertEquals(StatementKinds.keywords(), LanguageWords.statementKeywords());
-        assertEquals(List.of("image", "camera", "render", "ambient", "background", "light", "material", "sphere",
+        assertEquals(List.of("image", "camera", "render", "animation", "ambient", "background", "light", "material", "sphere",
                 "plane", "triangle", "mesh"), LanguageWords.statementKeywords());
-        assertEquals(List.of("directional"), LanguageWords.subKinds());
-        assertEquals(List.of("auto", "off", "flat", "smooth"), LanguageWords.valueWords());
+        assertEquals(List.of("directional", "point", "spot", "area"), LanguageWords.subKinds());
+        assertEquals(List.of("auto", "off", "on", "schlick", "exact", "flat", "smooth"), LanguageWords.valueWords());
         assertEquals(List.of("rgb", "sin", "cos", "tan", "asin", "acos", "atan", "sqrt", "exp", "log", "abs", "floor",
                 "ceil", "round", "radians", "degrees", "atan2", "pow", "min", "max", "clamp", "mod", "dot", "cross",
                 "length", "normalize"), LanguageWords.functionWords());
