@@ -35,7 +35,8 @@ import raytracer.render.TileListener;
         description = {"Renders a fixed set of scenes at one sample per pixel and prints, for each: primitives,",
                 "load time (OBJ parse), BVH build time (first build, in the fresh JVM), rebuild time (best",
                 "of --runs builds once the code is compiled), render time (best of --runs), rays traced",
-                "(primary, shadow, reflected), rays per second per thread, the peak heap in use and the",
+                "(primary, shadow, reflected), rays per second per thread, the peak heap in use, the heap",
+                "in use after a full collection with the scene and its picture held, and the",
                 "bytes per triangle of mesh and BVH together. Scenes: spheres (1000 spheres, reflections",
                 "to depth 5), bunny (Stanford bunny, 69,451 triangles), bunny-1m (its subdivision,",
                 "1,111,216 triangles, or a procedural stand-in of 998,000 when the file is absent), csg (100",
@@ -79,7 +80,7 @@ public final class BenchCommand implements Callable<Integer> {
     /** One row of the table. */
     record Row(String scene, long primitives, double loadSeconds, double buildSeconds, double rebuildSeconds,
                double renderSeconds, long rays, double raysPerSecondPerThread, int threads, double peakMiB,
-               double bytesPerTriangle, String note) {
+               double liveMiB, double bytesPerTriangle, String note) {
     }
 
     @Override
@@ -143,6 +144,12 @@ public final class BenchCommand implements Callable<Integer> {
             }
         }
         double peak = peakHeapMiB();
+        // What the scene holds: the heap in use after a full collection, the prepared scene and
+        // the last picture still referenced.
+        System.gc();
+        double live = ManagementFactory.getMemoryMXBean().getHeapMemoryUsage().getUsed() / (1024.0 * 1024.0);
+        java.lang.ref.Reference.reachabilityFence(prepared);
+        java.lang.ref.Reference.reachabilityFence(last);
         if (images != null) {
             ImageFiles.write(last.framebuffer(), images.resolve(name + ".png"));
         }
@@ -163,20 +170,20 @@ public final class BenchCommand implements Callable<Integer> {
         }
         return new Row(name, primitives, loaded.loadNanos() / 1e9, build / 1e9,
                 rebuild == Long.MAX_VALUE ? Double.NaN : rebuild / 1e9, best.seconds(), best.rays(),
-                best.raysPerSecond() / best.threads(), best.threads(), peak, bytesPerTriangle, loaded.note());
+                best.raysPerSecond() / best.threads(), best.threads(), peak, live, bytesPerTriangle, loaded.note());
     }
 
     private static void header(PrintWriter out) {
-        out.printf(Locale.ROOT, "%-9s %10s %7s %8s %9s %8s %11s %13s %7s %8s %6s  %s%n", "scene", "primitives",
+        out.printf(Locale.ROOT, "%-9s %10s %7s %8s %9s %8s %11s %13s %7s %8s %8s %6s  %s%n", "scene", "primitives",
                 "load s", "build s", "rebuild s", "render s", "rays", "rays/s/thread", "threads", "peak MiB",
-                "B/tri", "note");
+                "live MiB", "B/tri", "note");
         out.flush();
     }
 
     private static void print(PrintWriter out, Row r) {
-        out.printf(Locale.ROOT, "%-9s %,10d %7.3f %8.3f %9.3f %8.3f %,11d %,13.0f %7d %8.0f %6.1f  %s%n", r.scene(),
+        out.printf(Locale.ROOT, "%-9s %,10d %7.3f %8.3f %9.3f %8.3f %,11d %,13.0f %7d %8.0f %8.0f %6.1f  %s%n", r.scene(),
                 r.primitives(), r.loadSeconds(), r.buildSeconds(), r.rebuildSeconds(), r.renderSeconds(), r.rays(),
-                r.raysPerSecondPerThread(), r.threads(), r.peakMiB(), r.bytesPerTriangle(), r.note());
+                r.raysPerSecondPerThread(), r.threads(), r.peakMiB(), r.liveMiB(), r.bytesPerTriangle(), r.note());
         out.flush();
     }
 
