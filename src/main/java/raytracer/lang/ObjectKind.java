@@ -1,6 +1,5 @@
 package raytracer.lang;
 
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Supplier;
@@ -34,7 +33,9 @@ public interface ObjectKind extends StatementKind {
     /**
      * What an object is built in.
      *
-     * @param baseDir       the folder against which relative file names (meshes) resolve
+     * @param files         where a statement reads the files the scene names (on this machine
+     *                      through an {@link raytracer.input.InputFiles}, which checks their kind and
+     *                      size and records them among the files the scene reads; or brought along)
      * @param children      the objects of the nested statements, in file order (empty unless
      *                      {@link #acceptsChildren()}); those whose statements had errors are left out
      * @param childKeywords the keyword of each of {@code children}'s statements, for messages about them
@@ -43,7 +44,7 @@ public interface ObjectKind extends StatementKind {
      * @param nested        the number of nested statements written in the block, including those
      *                      left out of {@code children} for their errors
      */
-    record Context(Path baseDir, List<SceneObject> children, List<Token> childKeywords, Token name,
+    record Context(SceneFiles files, List<SceneObject> children, List<Token> childKeywords, Token name,
                    Definitions definitions, int nested) {
         public Context {
             children = List.copyOf(children);
@@ -53,9 +54,9 @@ public interface ObjectKind extends StatementKind {
             }
         }
 
-        /** A context without nested statements, name or definitions. */
-        public Context(Path baseDir, List<SceneObject> children) {
-            this(baseDir, children, java.util.Collections.nCopies(children.size(), null), null, name -> null,
+        /** A context without a name or definitions, its children's keywords unknown. */
+        public Context(SceneFiles files, List<SceneObject> children) {
+            this(files, children, java.util.Collections.nCopies(children.size(), null), null, name -> null,
                     children.size());
         }
     }

@@ -22,6 +22,7 @@ import raytracer.lang.statements.UnionStatement;
 import raytracer.lang.statements.BackgroundStatement;
 import raytracer.lang.statements.CameraStatement;
 import raytracer.lang.statements.DirectionalLightStatement;
+import raytracer.lang.statements.AnimationStatement;
 import raytracer.lang.statements.ImageStatement;
 import raytracer.lang.statements.MaterialStatement;
 import raytracer.lang.statements.MeshStatement;
@@ -46,6 +47,7 @@ public final class StatementKinds {
             new ImageStatement(),
             new CameraStatement(),
             new RenderStatement(),
+            new AnimationStatement(),
             new AmbientStatement(),
             new BackgroundStatement(),
             new DirectionalLightStatement(),

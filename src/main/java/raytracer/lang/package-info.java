@@ -2,7 +2,7 @@
  * The scene language: the ANTLR grammar ({@code src/main/antlr4/raytracer/lang/SceneLanguage.g4}),
  * the builder that turns a parse tree into an immutable {@link raytracer.scene.Scene}, and the
  * positioned errors it reports. The only package that touches ANTLR; depends on scene, shading,
- * geometry, mesh and math.
+ * geometry, math, mesh and input.
  *
  * <p>The statements are a registry: each kind of statement is one {@link raytracer.lang.StatementKind}
  * class (in {@code raytracer.lang.statements}) listed in {@link raytracer.lang.StatementKinds}. The
@@ -13,7 +13,8 @@
  * editor. {@link raytracer.lang.SceneParser} lexes and parses; syntax errors get readable messages
  * from {@code SyntaxErrorStrategy} and are recorded by {@code SyntaxErrorListener};
  * {@code ValueBuilder} converts literals. All errors go to one {@code ErrorLog} and come out, in
- * file order, in a {@link raytracer.lang.SceneException}. To add a statement: one class and one
- * line of the registry (see {@link raytracer.lang.StatementKind}).
+ * file order, in a {@link raytracer.lang.SceneException}; {@link raytracer.lang.ErrorReport} prints them,
+ * bounded. Files are read through {@link raytracer.input.InputFiles}. To add a statement: one class
+ * and one line of the registry (see {@link raytracer.lang.StatementKind}).
  */
 package raytracer.lang;

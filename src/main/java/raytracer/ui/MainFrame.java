@@ -50,6 +50,7 @@ import java.awt.image.BufferedImage;
 import raytracer.image.AtomicOutput;
 import raytracer.image.ImageFiles;
 import raytracer.image.ImageFormat;
+import raytracer.input.InputException;
 import raytracer.lang.SceneError;
 import raytracer.lang.SceneParser;
 import raytracer.math.Rgb;
@@ -562,15 +563,19 @@ final class MainFrame extends JFrame implements RenderController.Events {
         }
         String text;
         try {
-            text = Files.readString(p, StandardCharsets.UTF_8);
-        } catch (java.nio.charset.CharacterCodingException e) {
-            error("Cannot open " + p.getFileName(), p.getFileName() + " is not a text file: a scene is UTF-8 text"
-                    + " (a .scene file).");
-            return;
-        } catch (IOException e) {
+            // Through the scene language's reader: only a regular file, of bounded size (a pipe or
+            // a device would hang or fill the memory).
+            text = SceneParser.readText(p);
+        } catch (InputException e) {
+            if (e.kind() == InputException.Kind.MALFORMED) {
+                error("Cannot open " + p.getFileName(), p.getFileName() + " is not a text file: a scene is UTF-8 text"
+                        + " (a .scene file).");
+                return;
+            }
             recent.remove(p);
-            error("Cannot open " + p.getFileName(), e instanceof java.nio.file.NoSuchFileException ? "The file does not exist."
-                    : e instanceof java.nio.file.AccessDeniedException ? "Permission denied." : String.valueOf(e.getMessage()));
+            error("Cannot open " + p.getFileName(), e.kind() == InputException.Kind.NOT_FOUND ? "The file does not exist."
+                    : e.kind() == InputException.Kind.NOT_PERMITTED ? "Permission denied."
+                    : "It cannot be read: " + e.getMessage() + ".");
             return;
         }
         if (text.indexOf('\0') >= 0) {
@@ -625,14 +630,14 @@ final class MainFrame extends JFrame implements RenderController.Events {
 
     private void reloadFromDisk(String message) {
         try {
-            String text = Files.readString(file, StandardCharsets.UTF_8);
+            String text = SceneParser.readText(file);
             int caret = editor.textArea().getCaretPosition();
             editor.load(text);
             editor.textArea().setCaretPosition(Math.min(caret, text.length()));
             status.message.setText(message);
             render();
-        } catch (IOException e) {
-            error("Cannot read " + file, String.valueOf(e.getMessage()));
+        } catch (InputException e) {
+            error("Cannot read " + file, "It cannot be read: " + e.getMessage() + ".");
         }
     }
 
@@ -643,8 +648,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
         }
         String onDisk;
         try {
-            onDisk = Files.readString(file, StandardCharsets.UTF_8);
-        } catch (IOException e) {
+            onDisk = SceneParser.readText(file);
+        } catch (InputException e) {
             return; // being replaced, or deleted: wait for the next change
         }
         if (onDisk.equals(editor.text())) {
