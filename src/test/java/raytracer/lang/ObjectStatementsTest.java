@@ -5,10 +5,13 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
 import static raytracer.lang.SceneSources.errors;
 import static raytracer.lang.SceneSources.parse;
 import static raytracer.lang.SceneSources.positioned;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
@@ -148,6 +151,18 @@ class ObjectStatementsTest {
         assertEquals(List.of(Material.DEFAULT, red(s), red(s), red(s)), o.get(2).leafMaterials());
         // The pair scaled by 2: the second pawn's sphere top at x = 1, y = 2 (0.8 + 0.2) * 2.
         assertEquals(3, o.get(2).shape().intersect(new Ray(1, 5, 0, 0, -1, 0), Double.POSITIVE_INFINITY, 0), 1e-13);
+    }
+
+    @Test
+    void aThousandBunniesShareOneMeshAndOneHierarchy() throws Exception {
+        assumeTrue(Files.isReadable(Path.of("../shared/models/stanford-bunny.obj")), "shared models are not present");
+        Scene s = SceneParser.parse(Path.of("bench", "bunnies.scene"));
+        assertEquals(1001, s.objects().size());
+        raytracer.geometry.Shape group = ((Transformed) s.objects().get(1).shape()).shape();
+        assertInstanceOf(raytracer.accel.Bvh.class, group);
+        for (SceneObject o : s.objects().subList(1, 1001)) {
+            assertSame(group, ((Transformed) o.shape()).shape());
+        }
     }
 
     @Test
