@@ -9,27 +9,30 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import raytracer.lang.statements.AmbientStatement;
+import raytracer.lang.statements.AnimationStatement;
+import raytracer.lang.statements.AreaLightStatement;
+import raytracer.lang.statements.BackgroundStatement;
 import raytracer.lang.statements.BoxStatement;
+import raytracer.lang.statements.CameraStatement;
 import raytracer.lang.statements.ConeStatement;
 import raytracer.lang.statements.CylinderStatement;
 import raytracer.lang.statements.DefineStatement;
 import raytracer.lang.statements.DifferenceStatement;
-import raytracer.lang.statements.DiscStatement;
-import raytracer.lang.statements.IntersectionStatement;
-import raytracer.lang.statements.ObjectStatement;
-import raytracer.lang.statements.TorusStatement;
-import raytracer.lang.statements.UnionStatement;
-import raytracer.lang.statements.BackgroundStatement;
-import raytracer.lang.statements.CameraStatement;
 import raytracer.lang.statements.DirectionalLightStatement;
-import raytracer.lang.statements.AnimationStatement;
+import raytracer.lang.statements.DiscStatement;
 import raytracer.lang.statements.ImageStatement;
+import raytracer.lang.statements.IntersectionStatement;
 import raytracer.lang.statements.MaterialStatement;
 import raytracer.lang.statements.MeshStatement;
+import raytracer.lang.statements.ObjectStatement;
 import raytracer.lang.statements.PlaneStatement;
+import raytracer.lang.statements.PointLightStatement;
 import raytracer.lang.statements.RenderStatement;
 import raytracer.lang.statements.SphereStatement;
+import raytracer.lang.statements.SpotLightStatement;
+import raytracer.lang.statements.TorusStatement;
 import raytracer.lang.statements.TriangleStatement;
+import raytracer.lang.statements.UnionStatement;
 
 /**
  * The registry of statement kinds: the one list of the language's statements. The lexer asks it
@@ -51,6 +54,9 @@ public final class StatementKinds {
             new AmbientStatement(),
             new BackgroundStatement(),
             new DirectionalLightStatement(),
+            new PointLightStatement(),
+            new SpotLightStatement(),
+            new AreaLightStatement(),
             new MaterialStatement(),
             new SphereStatement(),
             new PlaneStatement(),

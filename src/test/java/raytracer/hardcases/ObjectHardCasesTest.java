@@ -32,6 +32,7 @@ import raytracer.scene.Scene;
 import raytracer.scene.SceneObject;
 import raytracer.shading.DirectionalLight;
 import raytracer.shading.Material;
+import raytracer.shading.WhittedMaterial;
 
 /**
  * Hard case 13: the edges of the new shapes. A ray along a box's edge and one starting exactly on
@@ -438,10 +439,10 @@ class ObjectHardCasesTest {
 
     // ------------------------------------------------------------------ far from the origin
 
-    static final Material FLOOR = new Material(new Rgb(0.8, 0.8, 0.75), 0.9, 0.1, 5);
-    static final Material CHROME = new Material(new Rgb(0.9, 0.9, 0.95), 0.1, 0.85, 200);
-    static final Material RED = new Material(new Rgb(0.9, 0.25, 0.2), 0.8, 0.2, 30);
-    static final Material BLUE = new Material(new Rgb(0.2, 0.35, 0.9), 0.8, 0.3, 60);
+    static final Material FLOOR = new WhittedMaterial(new Rgb(0.8, 0.8, 0.75), 0.9, 0.1, 5);
+    static final Material CHROME = new WhittedMaterial(new Rgb(0.9, 0.9, 0.95), 0.1, 0.85, 200);
+    static final Material RED = new WhittedMaterial(new Rgb(0.9, 0.25, 0.2), 0.8, 0.2, 30);
+    static final Material BLUE = new WhittedMaterial(new Rgb(0.2, 0.35, 0.9), 0.8, 0.3, 60);
 
     /** Every new shape, each under its own transform, then all moved by {@code by}. */
     static Scene objects(Vec3 by) {

@@ -32,6 +32,7 @@ import raytracer.math.Vec3;
 import raytracer.scene.Scene;
 import raytracer.scene.SceneObject;
 import raytracer.shading.Material;
+import raytracer.shading.WhittedMaterial;
 
 /**
  * The statements of the new objects: boxes, cylinders, cones, discs, tori, constructive solid
@@ -43,11 +44,11 @@ class ObjectStatementsTest {
     static final String MATERIALS = "material red { color rgb(1, 0, 0) }\nmaterial blue { color rgb(0, 0, 1) }\n";
 
     static Material red(Scene s) {
-        return new Material(new raytracer.math.Rgb(1, 0, 0), 1, 0, 1);
+        return new WhittedMaterial(new raytracer.math.Rgb(1, 0, 0), 1, 0, 1);
     }
 
     static Material blue() {
-        return new Material(new raytracer.math.Rgb(0, 0, 1), 1, 0, 1);
+        return new WhittedMaterial(new raytracer.math.Rgb(0, 0, 1), 1, 0, 1);
     }
 
     @Test

@@ -87,8 +87,8 @@ class StatementKindsTest {
         assertEquals(List.of("image", "camera", "render", "animation", "ambient", "background", "light", "material",
                 "sphere", "plane", "triangle", "mesh", "box", "cylinder", "cone", "disc", "torus", "union",
                 "intersection", "difference", "define", "object"), LanguageWords.statementKeywords());
-        assertEquals(List.of("directional"), LanguageWords.subKinds());
-        assertEquals(List.of("auto", "off", "flat", "smooth"), LanguageWords.valueWords());
+        assertEquals(List.of("directional", "point", "spot", "area"), LanguageWords.subKinds());
+        assertEquals(List.of("auto", "off", "on", "schlick", "exact", "flat", "smooth"), LanguageWords.valueWords());
         assertEquals(List.of("rgb"), LanguageWords.functionWords());
         for (StatementKind k : StatementKinds.all()) {
             assertTrue(LanguageWords.fieldNames().containsAll(k.fields()), k.keyword());

@@ -22,6 +22,7 @@ import raytracer.scene.Scene;
 import raytracer.scene.SceneObject;
 import raytracer.shading.DirectionalLight;
 import raytracer.shading.Material;
+import raytracer.shading.WhittedMaterial;
 
 /**
  * Constructive solid geometry under the shading model: shadows through a hole, a mirror's
@@ -47,8 +48,8 @@ class CsgShadingTest {
         // A plate z in [0.5, 1] minus a cylinder of radius 0.5 along z: a hole on the axis. The
         // centre ray (0, 0, 5) -> -z goes through it to the floor z = -1 (N = +z); the light along
         // +z reaches the floor through the hole: kd (Ia + N.L) C = 0.8 (0.2 + 1) C.
-        Material floor = new Material(new Rgb(0.5, 0.6, 0.7), 0.8, 0, 1);
-        Material plate = new Material(new Rgb(0.9, 0.9, 0.9), 0.8, 0, 1);
+        Material floor = new WhittedMaterial(new Rgb(0.5, 0.6, 0.7), 0.8, 0, 1);
+        Material plate = new WhittedMaterial(new Rgb(0.9, 0.9, 0.9), 0.8, 0, 1);
         Csg holed = new Csg(Csg.Operation.DIFFERENCE, List.of(new Box(new Vec3(-2, -2, 0.5), new Vec3(2, 2, 1)),
                 new Cylinder(new Vec3(0, 0, 0), new Vec3(0, 0, 1.5), 0.5, false)));
         Scene s = scene(0, Rgb.BLACK, List.of(new DirectionalLight(Vec3.Z, Rgb.WHITE)),
@@ -72,7 +73,7 @@ class CsgShadingTest {
         // secondary ray is mapped too). The centre ray meets the cavity's bottom (0, 0, -0.5),
         // where the wall's normal points into the cavity, +z; the mirror ray goes back up and out,
         // into the grey sky: kd Ia C + ks C bg = 0.2 * 0.2 + 0.8 * 0.5 = 0.44.
-        Material mirror = new Material(Rgb.WHITE, 0.2, 0.8, 100);
+        Material mirror = new WhittedMaterial(Rgb.WHITE, 0.2, 0.8, 100);
         Csg dented = new Csg(Csg.Operation.DIFFERENCE, List.of(new Box(new Vec3(-2, -2, -2), new Vec3(2, 2, 0.5)),
                 new Sphere(new Vec3(0, 0, 0.5), 1)));
         Scene s = scene(1, Rgb.gray(0.5), List.of(), List.of(new SceneObject("difference",
@@ -87,7 +88,7 @@ class CsgShadingTest {
     void theWallOfAHoleHasTheSubtractedShapesMaterial() {
         // The same cavity, unturned, with the subtracted sphere in red: the centre pixel, on the
         // cavity's bottom, is red's kd Ia C (no light): 1 * 0.2 * (1, 0, 0).
-        Material grey = new Material(Rgb.gray(0.5), 1, 0, 1), red = new Material(new Rgb(1, 0, 0), 1, 0, 1);
+        Material grey = new WhittedMaterial(Rgb.gray(0.5), 1, 0, 1), red = new WhittedMaterial(new Rgb(1, 0, 0), 1, 0, 1);
         Csg dented = new Csg(Csg.Operation.DIFFERENCE, List.of(new Box(new Vec3(-2, -2, -2), new Vec3(2, 2, 0.5)),
                 new Sphere(new Vec3(0, 0, 0.5), 1)));
         Scene s = scene(0, Rgb.BLACK, List.of(), List.of(new SceneObject("difference", dented, grey,
