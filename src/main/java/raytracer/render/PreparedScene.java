@@ -1,10 +1,15 @@
 package raytracer.render;
 
+import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.IntStream;
 import raytracer.accel.Bvh;
+import raytracer.geometry.Composite;
+import raytracer.geometry.Hit;
 import raytracer.geometry.Intersector;
+import raytracer.geometry.Ray;
 import raytracer.geometry.Shape;
+import raytracer.geometry.SurfacePoint;
 import raytracer.math.Rgb;
 import raytracer.scene.Scene;
 import raytracer.scene.SceneObject;
@@ -23,7 +28,12 @@ public final class PreparedScene {
     final Scene scene;
     final Intersector world;
     final Shape[] shapes;
+    /** The composites among the shapes, by index (null for the others): their hits name a leaf. */
+    final Composite[] composites;
+    /** The material of each object (of its every leaf unless {@link #leafMaterials} says otherwise). */
     final Material[] materials;
+    /** Per object, null, or the material of each leaf of its composite shape. */
+    final Material[][] leafMaterials;
     /** The statement that made each shape ({@code "sphere"}, ...), for the pixel inspector. */
     final String[] kinds;
     /** The lights kept, and the index in {@code scene.lights()} of each. */
@@ -59,7 +69,15 @@ public final class PreparedScene {
         this.world = world;
         List<SceneObject> objects = scene.objects();
         this.shapes = objects.stream().map(SceneObject::shape).toArray(Shape[]::new);
+        this.composites = objects.stream().map(o -> o.shape() instanceof Composite c ? c : null)
+                .toArray(Composite[]::new);
         this.materials = objects.stream().map(SceneObject::material).toArray(Material[]::new);
+        this.leafMaterials = objects.stream().map(o -> o.leafMaterials().isEmpty() ? null
+                : o.leafMaterials().toArray(new Material[0])).toArray(Material[][]::new);
+        List<Material> every = new ArrayList<>(List.of(materials));
+        for (SceneObject o : objects) {
+            every.addAll(o.leafMaterials());
+        }
         this.kinds = objects.stream().map(SceneObject::kind).toArray(String[]::new);
         List<? extends Light> all = scene.lights();
         this.lightIndex = IntStream.range(0, all.size()).filter(i -> !all.get(i).intensity().isBlack()).toArray();
@@ -79,14 +97,15 @@ public final class PreparedScene {
             lightSum[1] += m.g();
             lightSum[2] += m.b();
         }
-        cutoffWeight = ContributionCutoff.thresholds(scene.settings().cutoff(), depth, materials, ar, ag, ab, lightSum,
+        Material[] everyMaterial = every.toArray(new Material[0]);
+        cutoffWeight = ContributionCutoff.thresholds(scene.settings().cutoff(), depth, everyMaterial, ar, ag, ab, lightSum,
                 bgr, bgg, bgb);
         settles = scene.settings().cutoff().automatic();
         cutBoundR = new double[depth];
         cutBoundG = new double[depth];
         cutBoundB = new double[depth];
         if (settles) {
-            double[][] r = ContributionCutoff.channelBounds(depth, materials, new double[] {ar, ag, ab}, lightSum,
+            double[][] r = ContributionCutoff.channelBounds(depth, everyMaterial, new double[] {ar, ag, ab}, lightSum,
                     new double[] {bgr, bgg, bgb});
             for (int b = 0; b < depth; b++) {
                 cutBoundR[b] = r[depth - b - 1][0];
@@ -95,7 +114,7 @@ public final class PreparedScene {
             }
         }
         boolean transparent = false;
-        for (Material m : materials) {
+        for (Material m : everyMaterial) {
             transparent |= m.transparent();
         }
         transparentShadows = transparent;
@@ -104,6 +123,22 @@ public final class PreparedScene {
             anySeeded |= l.seeded();
         }
         seeded = anySeeded;
+    }
+
+    /**
+     * The surface at {@code hit} of a ray: through the leaf the hit names when the object is a
+     * composite, without intersecting again.
+     */
+    public SurfacePoint surfaceAt(Ray ray, Hit hit) {
+        Composite c = composites[hit.shape()];
+        return c != null ? c.surfaceAt(ray, hit.t(), hit.leaf(), hit.primitive())
+                : shapes[hit.shape()].surfaceAt(ray, hit.t(), hit.primitive());
+    }
+
+    /** The material at {@code hit}: of the leaf hit, for an object whose leaves have their own. */
+    public Material material(Hit hit) {
+        Material[] m = leafMaterials[hit.shape()];
+        return m == null ? materials[hit.shape()] : m[hit.leaf()];
     }
 
     public Scene scene() {

@@ -371,8 +371,8 @@ public final class Tracer {
             }
             return;
         }
-        Material m = s.materials[hit.shape()];
-        SurfacePoint sp = s.shapes[hit.shape()].surfaceAt(ray, hit.t(), hit.primitive());
+        Material m = s.material(hit);
+        SurfacePoint sp = s.surfaceAt(ray, hit);
         double dx = ray.dx, dy = ray.dy, dz = ray.dz;
         Vec3 gn = sp.normal();
         double nx = gn.x(), ny = gn.y(), nz = gn.z();
@@ -628,14 +628,23 @@ public final class Tracer {
                 break;
             }
             int k = h.shape();
-            pr *= passR[k];
-            pg *= passG[k];
-            pb *= passB[k];
+            Material[] leaves = s.leafMaterials[k];
+            if (leaves == null) {
+                pr *= passR[k];
+                pg *= passG[k];
+                pb *= passB[k];
+            } else { // a composite whose leaves have their own materials
+                Material lm = leaves[h.leaf()];
+                Rgb t = lm.transparent() ? lm.transmittance() : Rgb.BLACK;
+                pr *= t.r();
+                pg *= t.g();
+                pb *= t.b();
+            }
             if (pr == 0 && pg == 0 && pb == 0) {
                 return false; // opaque (kt C black), or all its light absorbed
             }
             // Go on from just beyond the surface: the hit point pushed to the far side along its normal.
-            SurfacePoint hp = s.shapes[k].surfaceAt(ray, h.t(), h.primitive());
+            SurfacePoint hp = s.surfaceAt(ray, h);
             Vec3 n = hp.normal();
             double side = n.x() * ray.dx + n.y() * ray.dy + n.z() * ray.dz > 0 ? 1 : -1;
             double eps = side * RayOffset.distance(hp);

@@ -36,7 +36,7 @@ class LayeringTest {
             Map.entry("scene", Set.of("math", "geometry", "shading")),
             Map.entry("mesh", Set.of("math", "geometry", "input")),
             Map.entry("accel", Set.of("math", "geometry")),
-            Map.entry("lang", Set.of("math", "geometry", "shading", "scene", "mesh", "input")),
+            Map.entry("lang", Set.of("math", "geometry", "shading", "scene", "mesh", "input", "accel")),
             Map.entry("render", Set.of("math", "geometry", "shading", "scene", "accel")),
             Map.entry("image", Set.of("render")),
             Map.entry("accuracy", Set.of("math", "geometry", "shading", "scene", "mesh", "lang", "render", "image",

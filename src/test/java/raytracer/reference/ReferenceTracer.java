@@ -90,7 +90,7 @@ public final class ReferenceTracer {
                             new Vec3(q[6], q[7], q[8])), mesh.hasNormals() ? mesh : null, i));
                 }
             } else {
-                throw new IllegalArgumentException("unknown shape " + s);
+                throw new IllegalArgumentException("the shape " + s.getClass().getSimpleName());
             }
             groups.add(new Group(from, prims.size(), box));
         }
