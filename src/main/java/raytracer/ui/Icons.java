@@ -20,7 +20,11 @@ import javax.swing.UIManager;
  */
 final class Icons implements Icon {
 
-    enum Shape { OPEN, RELOAD, SAVE_SCENE, SAVE_IMAGE, RENDER, CANCEL, SETTINGS, FIT, ACTUAL, ZOOM_IN, ZOOM_OUT }
+    enum Shape {
+        OPEN, RELOAD, SAVE_SCENE, SAVE_IMAGE, RENDER, CANCEL, SETTINGS, FIT, ACTUAL, ZOOM_IN, ZOOM_OUT,
+        /** The frame bar's: play, pause, a frame back and forward, the first and the last frame, every frame. */
+        PLAY, PAUSE, PREVIOUS, NEXT, FIRST, LAST, RENDER_ANIMATION
+    }
 
     private static final Color RENDER_GREEN = new Color(0x2E, 0xA0, 0x43);
     private static final Color CANCEL_RED = new Color(0xD9, 0x3F, 0x3F);
@@ -67,6 +71,20 @@ final class Icons implements Icon {
         } finally {
             g.dispose();
         }
+    }
+
+    /**
+     * A triangle pointing sideways: its flat side upright at x = {@code flat}, from y =
+     * {@code top} to {@code 16 - top}, its tip at x = {@code tip} (left of the flat side: pointing
+     * left).
+     */
+    private static Path2D triangle(double flat, double tip, double top) {
+        Path2D p = new Path2D.Double();
+        p.moveTo(flat, top);
+        p.lineTo(tip, 8);
+        p.lineTo(flat, 16 - top);
+        p.closePath();
+        return p;
     }
 
     private void paint(Graphics2D g, boolean enabled, Color fg) {
@@ -154,6 +172,39 @@ final class Icons implements Icon {
                 if (shape == Shape.ZOOM_IN) {
                     g.drawLine(6, 4, 6, 9);
                 }
+            }
+            case PLAY -> g.fill(triangle(4.5, 13, 2.5));
+            case PAUSE -> {
+                g.fill(new RoundRectangle2D.Double(4, 3, 3, 10, 1, 1));
+                g.fill(new RoundRectangle2D.Double(9, 3, 3, 10, 1, 1));
+            }
+            case PREVIOUS -> {
+                g.fill(triangle(10, 3, 3.5));
+                g.fill(new RoundRectangle2D.Double(11, 3.5, 2, 9, 1, 1));
+            }
+            case NEXT -> {
+                g.fill(new RoundRectangle2D.Double(3, 3.5, 2, 9, 1, 1));
+                g.fill(triangle(6, 13, 3.5));
+            }
+            case FIRST -> {
+                g.fill(new RoundRectangle2D.Double(2, 3.5, 2, 9, 1, 1));
+                g.fill(triangle(9.5, 4.5, 3.5));
+                g.fill(triangle(14.5, 9.5, 3.5));
+            }
+            case LAST -> {
+                g.fill(new RoundRectangle2D.Double(12, 3.5, 2, 9, 1, 1));
+                g.fill(triangle(6.5, 11.5, 3.5));
+                g.fill(triangle(1.5, 6.5, 3.5));
+            }
+            case RENDER_ANIMATION -> {
+                // a strip of film with the render triangle
+                g.draw(new RoundRectangle2D.Double(1.5, 2.5, 13, 11, 2, 2));
+                for (int i = 0; i < 4; i++) {
+                    g.fillRect(3 + 3 * i, 3, 2, 1);
+                    g.fillRect(3 + 3 * i, 12, 2, 1);
+                }
+                g.setColor(enabled ? RENDER_GREEN : fg);
+                g.fill(triangle(6, 11, 5));
             }
         }
     }

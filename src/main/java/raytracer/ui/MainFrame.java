@@ -64,6 +64,7 @@ import raytracer.render.RenderStats;
 import raytracer.render.ShadingTrace;
 import raytracer.render.Tile;
 import raytracer.render.Tracer;
+import raytracer.scene.Animation;
 import raytracer.scene.RenderSettings;
 import raytracer.scene.Scene;
 
@@ -79,7 +80,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
     /** What the window depends on, so that tests can give it their own. */
     record Options(Preferences preferences, RenderController.SceneCompiler compiler) {
         static Options standard() {
-            return new Options(Preferences.userRoot().node("raytracer/window"), SceneParser::parse);
+            return new Options(Preferences.userRoot().node("raytracer/window"), RenderController.SceneCompiler::standard);
         }
     }
 
@@ -121,6 +122,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     private final JTabbedPane bottomTabs = new JTabbedPane();
     private final JSplitPane mainSplit;
     private final JSplitPane sideSplit;
+    /** The frame bar under the image, shown for an animated scene. */
+    private final FrameBar frameBar;
     private final JMenu recentMenu = new JMenu("Open Recent");
     private final Timer frameTimer = new Timer(FRAME_MILLIS, e -> frame());
     /** Checks the text for errors once typing pauses for this long. */
@@ -156,6 +159,33 @@ final class MainFrame extends JFrame implements RenderController.Events {
     /** The seconds of the last completed render, for the title, or null. */
     private String lastRenderTime;
     private ViewTransform viewTransform = ViewTransform.IDENTITY;
+    /** The frames of the animation rendered, kept to be shown, played and exported. */
+    private final FrameStore frames = new FrameStore();
+    /** The frames of the editor's scene as last read ({@link Animation#STILL}: no frame bar). */
+    private Animation animation = Animation.STILL;
+    /** The frame the frame bar is on, from 1. */
+    private int currentFrame = 1;
+    /** What each request renders from, to tell whether its frame joins the frames kept. */
+    private final java.util.Map<Long, FrameStore.Key> requestKeys = new java.util.HashMap<>();
+    /** What the render shown was rendered from (to explain its pixels once its scene is let go of). */
+    private FrameStore.Key shownKey;
+    /** Whether the render shown joins the frames kept once it completes (a whole frame of their scene). */
+    private boolean keepShown;
+    /** Whether the render shown is a frame of a Render Animation. */
+    private boolean shownByRun;
+    /** The Render Animation in progress, or null. */
+    private AnimationRun run;
+    /** A Render Animation stopped by Esc while its frame still renders: said when that frame ends. */
+    private AnimationRun stoppedRun;
+    /** Steps through the frames rendered while playing. */
+    private final Timer playTimer = new Timer(1000, e -> playNext());
+    /** Bytes held by the frames kept (read by the loader thread). */
+    private volatile long keptBytes;
+    /** What the frames kept hold, for a message that a render does not fit (read by the loader thread). */
+    private volatile String keptNote = "";
+    /** The scene prepared again to explain a pixel of a frame whose scene was let go of (inspector thread). */
+    private Rendering explainedFor;
+    private raytracer.render.PreparedScene explainedScene;
     /** Sliding window of (time, pixels done) for the time-left estimate. */
     private final java.util.ArrayDeque<long[]> progressSamples = new java.util.ArrayDeque<>();
 
@@ -187,7 +217,27 @@ final class MainFrame extends JFrame implements RenderController.Events {
             e -> setDarkTheme(selected(this.darkThemeAction)));
     final Action quitAction = action("Quit", "menu.quit", key(KeyEvent.VK_Q), null, "Close the window", e -> quit());
     final Action renderAction = action("Render", "menu.render", key(KeyEvent.VK_R), Icons.Shape.RENDER,
-            "Render the scene as it is in the editor", e -> render());
+            "Render the scene as it is in the editor (of an animation, the frame shown)", e -> render());
+    final Action renderAnimationAction = action("Render Animation", "menu.renderAnimation",
+            key(KeyEvent.VK_R, InputEvent.SHIFT_DOWN_MASK), Icons.Shape.RENDER_ANIMATION,
+            "Render every frame not rendered yet, one after the other (Esc stops, keeping the frames done)",
+            e -> renderAnimation());
+    final Action playAction = action("Play", "menu.play", key(KeyEvent.VK_P), Icons.Shape.PLAY,
+            "Play the frames rendered at the scene's frames per second, looping; again to pause", e -> togglePlay());
+    final Action previousFrameAction = action("Previous Frame", "menu.previousFrame",
+            KeyStroke.getKeyStroke(KeyEvent.VK_LEFT, InputEvent.ALT_DOWN_MASK), Icons.Shape.PREVIOUS,
+            "Show the frame before", e -> stepFrame(-1));
+    final Action nextFrameAction = action("Next Frame", "menu.nextFrame",
+            KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT, InputEvent.ALT_DOWN_MASK), Icons.Shape.NEXT,
+            "Show the frame after", e -> stepFrame(1));
+    final Action firstFrameAction = action("First Frame", "menu.firstFrame",
+            KeyStroke.getKeyStroke(KeyEvent.VK_HOME, InputEvent.ALT_DOWN_MASK), Icons.Shape.FIRST,
+            "Show the first frame", e -> chooseFrame(1));
+    final Action lastFrameAction = action("Last Frame", "menu.lastFrame",
+            KeyStroke.getKeyStroke(KeyEvent.VK_END, InputEvent.ALT_DOWN_MASK), Icons.Shape.LAST,
+            "Show the last frame", e -> chooseFrame(animation.frames()));
+    final Action exportAnimationAction = action("Export Animation…", "menu.exportAnimation", null, null,
+            "Save the frames rendered as numbered image files or as an animated GIF", e -> exportAnimation());
     final Action cancelAction = action("Cancel", "menu.cancel", KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0),
             Icons.Shape.CANCEL, "Stop the render, keeping what is drawn", e -> cancel());
     final Action settingsAction = action("Settings…", "menu.settings", key(KeyEvent.VK_COMMA), Icons.Shape.SETTINGS,
@@ -275,10 +325,23 @@ final class MainFrame extends JFrame implements RenderController.Events {
         sideSplit.setResizeWeight(0.75);
         sideSplit.setBorder(null);
         sideSplit.setContinuousLayout(true);
+        frameBar = new FrameBar(new Action[] {firstFrameAction, previousFrameAction, playAction, nextFrameAction,
+                lastFrameAction}, renderAction, renderAnimationAction);
+        frameBar.onChoose(this::chooseFrame);
         JPanel viewPanel = new JPanel(new BorderLayout());
         viewPanel.add(view, BorderLayout.CENTER);
-        viewPanel.add(history, BorderLayout.SOUTH);
+        JPanel underImage = new JPanel(new BorderLayout());
+        underImage.add(frameBar, BorderLayout.NORTH);
+        underImage.add(history, BorderLayout.SOUTH);
+        viewPanel.add(underImage, BorderLayout.SOUTH);
         history.onCompare(this::compareWith);
+        // on the image, as in a timeline: Space plays, the arrows step, Home and End go to the ends
+        bindKey(view, KeyEvent.VK_SPACE, playAction);
+        bindKey(view, KeyEvent.VK_LEFT, previousFrameAction);
+        bindKey(view, KeyEvent.VK_RIGHT, nextFrameAction);
+        bindKey(view, KeyEvent.VK_HOME, firstFrameAction);
+        bindKey(view, KeyEvent.VK_END, lastFrameAction);
+        bindKey(frameBar.slider(), KeyEvent.VK_SPACE, playAction);
         mainSplit = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, viewPanel, sideSplit);
         mainSplit.setResizeWeight(0.55);
         mainSplit.setBorder(null);
@@ -293,6 +356,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
         SceneFileDrop.install(this, this::openDropped, view, editor.textArea(), content);
 
         frameTimer.setCoalesce(true);
+        playTimer.setCoalesce(true);
+        updateAnimationActions();
         cancelAction.setEnabled(false);
         saveImageAction.setEnabled(false);
         reloadAction.setEnabled(false);
@@ -401,6 +466,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         fileMenu.add(item(saveSceneAction));
         fileMenu.add(item(saveSceneAsAction));
         fileMenu.add(item(saveImageAction));
+        fileMenu.add(item(exportAnimationAction));
         fileMenu.addSeparator();
         fileMenu.add(item(quitAction));
         bar.add(fileMenu);
@@ -422,6 +488,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
 
         JMenu renderMenu = menu("Render", KeyEvent.VK_R);
         renderMenu.add(item(renderAction));
+        renderMenu.add(item(renderAnimationAction));
         renderMenu.add(item(cancelAction));
         renderMenu.addSeparator();
         renderMenu.add(item(regionAction));
@@ -431,6 +498,18 @@ final class MainFrame extends JFrame implements RenderController.Events {
         renderMenu.add(item(settingsAction));
         renderMenu.add(item(clearOverridesAction));
         bar.add(renderMenu);
+
+        JMenu animationMenu = menu("Animation", KeyEvent.VK_A);
+        animationMenu.add(item(playAction));
+        animationMenu.addSeparator();
+        animationMenu.add(item(previousFrameAction));
+        animationMenu.add(item(nextFrameAction));
+        animationMenu.add(item(firstFrameAction));
+        animationMenu.add(item(lastFrameAction));
+        animationMenu.addSeparator();
+        animationMenu.add(item(renderAnimationAction, "menu.animation.renderAnimation"));
+        animationMenu.add(item(exportAnimationAction, "menu.animation.exportAnimation"));
+        bar.add(animationMenu);
 
         JMenu viewMenu = menu("View", KeyEvent.VK_V);
         viewMenu.add(item(fitAction));
@@ -452,8 +531,9 @@ final class MainFrame extends JFrame implements RenderController.Events {
 
     private List<Action> shortcutActions() {
         return List.of(openAction, reloadAction, saveSceneAction, saveImageAction, quitAction, findAction, replaceAction,
-                goToLineAction, renderAction, cancelAction, regionAction, clearRegionAction, settingsAction, fitAction,
-                actualAction, zoomInAction, zoomOutAction, togglePanelAction);
+                goToLineAction, renderAction, renderAnimationAction, cancelAction, regionAction, clearRegionAction,
+                settingsAction, playAction, previousFrameAction, nextFrameAction, firstFrameAction, lastFrameAction,
+                fitAction, actualAction, zoomInAction, zoomOutAction, togglePanelAction);
     }
 
     private static JMenu menu(String name, int mnemonic) {
@@ -484,6 +564,13 @@ final class MainFrame extends JFrame implements RenderController.Events {
         JMenuItem i = new JMenuItem(a);
         i.setName(name);
         return i;
+    }
+
+    /** {@code key} without modifiers does {@code a} while {@code c} has the focus. */
+    private static void bindKey(javax.swing.JComponent c, int key, Action a) {
+        String id = "frames." + a.getValue(Action.ACTION_COMMAND_KEY);
+        c.getInputMap(javax.swing.JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(key, 0), id);
+        c.getActionMap().put(id, a);
     }
 
     private void fillRecentMenu() {
@@ -597,6 +684,11 @@ final class MainFrame extends JFrame implements RenderController.Events {
     private void setDocument(Path p, String text) {
         file = p;
         lastRenderTime = null;
+        // another scene: its frames are its own
+        endRun();
+        discardFrames();
+        currentFrame = 1;
+        setAnimation(Animation.STILL);
         errorFileName = p == null ? DEFAULT_SCENE_NAME : p.toString();
         editor.load(text);
         editor.showErrors(List.of());
@@ -632,6 +724,9 @@ final class MainFrame extends JFrame implements RenderController.Events {
         try {
             String text = SceneParser.readText(file);
             int caret = editor.textArea().getCaretPosition();
+            // the files the scene names may have changed too: its frames are rendered again
+            endRun();
+            discardFrames();
             editor.load(text);
             editor.textArea().setCaretPosition(Math.min(caret, text.length()));
             status.message.setText(message);
@@ -759,26 +854,478 @@ final class MainFrame extends JFrame implements RenderController.Events {
 
     // ----------------------------------------------------------------------------- render
 
-    /** Renders the editor's text with the current settings (cancelling any render in progress). */
+    /**
+     * Renders the editor's text with the current settings (cancelling any render in progress):
+     * of an animation, the frame the frame bar is on.
+     */
     void render() {
-        Path base = file != null ? file.toAbsolutePath().getParent() : Path.of("").toAbsolutePath();
+        endRun();
+        stoppedRun = null;
+        stopPlaying();
+        Path base = baseDir();
         view.armRegion(false);
+        raytracer.scene.Frame f = frameToRender(currentFrame);
+        boolean showsThisFrame = shown != null && shown.finished() && shown.frame.number() == f.number();
         Framebuffer kept = null;
-        if (region != null && shown != null && shown.finished() && shown.framebuffer() != null) {
+        if (region != null && showsThisFrame && shown.framebuffer() != null) {
             kept = shown.framebuffer();
             if (kept.depth() >= 4) {
                 kept = kept.flattened(); // a region over many regions: read through one level only
             }
         }
+        // outside a region, another frame's pixels are not kept: the region is rendered over a checkerboard
+        BufferedImage previous = shown != null && shown.finished() && (region == null || kept != null) ? shown.image : null;
+        FrameStore.Key key = currentKey();
+        boolean replaces = !frames.isEmpty() && !frames.matches(key);
         latestRequest = controller.submit(new RenderController.Request(editor.text(), errorFileName, base, settings,
-                shown != null && shown.finished() ? shown.image : null, region, kept, selected(alphaAction), viewTransform));
+                previous, region, kept, selected(alphaAction), viewTransform, f, 1, replaces));
         requestFiles.put(latestRequest, errorFileName);
+        requestKeys.put(latestRequest, key);
         cancelAction.setEnabled(true);
         if (shown == null || shown.finished()) {
             status.progress.setIndeterminate(true);
             status.progress.setString("");
-            status.message.setText("Reading the scene…");
+            status.message.setText(replaces ? "Reading the scene… (the frames rendered before the changes are let go)"
+                    : "Reading the scene…");
         }
+    }
+
+    /** The folder the scene's file names are read from. */
+    private Path baseDir() {
+        return file != null ? file.toAbsolutePath().getParent() : Path.of("").toAbsolutePath();
+    }
+
+    /** What a render of the editor's text would be rendered from now. */
+    private FrameStore.Key currentKey() {
+        return new FrameStore.Key(editor.text(), errorFileName, baseDir(), settings, selected(alphaAction));
+    }
+
+    /** Frame {@code n} of the scene as last read ({@link raytracer.scene.Frame#STILL} for a still). */
+    private raytracer.scene.Frame frameToRender(int n) {
+        return animation.isStill() ? raytracer.scene.Frame.STILL
+                : animation.frame(Math.max(1, Math.min(n, animation.frames())));
+    }
+
+    // -------------------------------------------------------------------------- animation
+
+    /** A Render Animation in progress: the frames it renders, one after the other, from one text. */
+    private static final class AnimationRun {
+        final FrameStore.Key key;
+        final WindowSettings settings;
+        Animation animation;
+        List<Integer> todo;
+        /** The place in {@link #todo} of the frame rendering. */
+        int index;
+        /** Whether the frames kept (of another text) go when its first frame starts. */
+        final boolean replaces;
+        final long startNanos = System.nanoTime();
+        int done;
+        long rays;
+
+        AnimationRun(FrameStore.Key key, WindowSettings settings, Animation animation, List<Integer> todo, boolean replaces) {
+            this.key = key;
+            this.settings = settings;
+            this.animation = animation;
+            this.todo = todo;
+            this.replaces = replaces;
+        }
+
+        int frame() {
+            return todo.get(Math.min(index, todo.size() - 1));
+        }
+    }
+
+    /**
+     * Renders, one after the other, every frame that is not rendered yet from the editor's text
+     * and settings (all of them after an edit), showing each as it renders and keeping it when
+     * it completes. Esc stops it; the frames done stay.
+     */
+    void renderAnimation() {
+        if (animation.isStill()) {
+            return;
+        }
+        endRun();
+        stopPlaying();
+        FrameStore.Key key = currentKey();
+        List<Integer> todo = frames.matches(key) ? frames.missing(animation.frames()) : allFrames(animation.frames());
+        if (todo.isEmpty()) {
+            status.message.setText("All " + animation.frames() + " frames are rendered: Render Frame (Ctrl+R) renders"
+                    + " the one shown again; after an edit, Render Animation renders them all again");
+            return;
+        }
+        view.armRegion(false);
+        run = new AnimationRun(key, settings, animation, todo, !frames.isEmpty() && !frames.matches(key));
+        updateAnimationActions();
+        submitRunFrame();
+    }
+
+    private static List<Integer> allFrames(int count) {
+        List<Integer> all = new java.util.ArrayList<>(count);
+        for (int k = 1; k <= count; k++) {
+            all.add(k);
+        }
+        return all;
+    }
+
+    /** Starts the render of the run's next frame. */
+    private void submitRunFrame() {
+        AnimationRun a = run;
+        int k = a.frame();
+        currentFrame = k;
+        frameBar.setFrame(k);
+        frameBar.setRendering(k);
+        BufferedImage previous = shown != null && shown.finished() ? shown.image : null;
+        boolean first = a.index == 0 && a.done == 0;
+        latestRequest = controller.submit(new RenderController.Request(a.key.source(), a.key.fileName(),
+                a.key.baseDir(), a.settings, previous, null, null, a.key.coverage(), viewTransform,
+                a.animation.frame(k), first ? a.todo.size() : 1, first && a.replaces));
+        requestFiles.put(latestRequest, a.key.fileName());
+        requestKeys.put(latestRequest, a.key);
+        cancelAction.setEnabled(true);
+        if (shown == null || shown.finished()) {
+            status.progress.setIndeterminate(true);
+            status.message.setText(String.format(Locale.ROOT, "Reading frame %d (%d of %d)…", k, a.index + 1,
+                    a.todo.size()));
+        }
+    }
+
+    /** Ends the Render Animation in progress, if any (its frame rendering is not stopped here). */
+    private void endRun() {
+        if (run != null) {
+            run = null;
+            frameBar.setRendering(-1);
+            updateAnimationActions();
+        }
+    }
+
+    private String runStopped(AnimationRun a) {
+        return String.format(Locale.ROOT, "Render Animation stopped at frame %d: %d of %d frames are rendered and kept",
+                a.frame(), frames.count(), a.animation.frames());
+    }
+
+    /** The run's frame has completed (and is kept): the next one, or the end. */
+    private void runFrameDone(AnimationRun a, RenderStats s) {
+        a.done++;
+        a.rays += s.rays();
+        a.index++;
+        if (a.index < a.todo.size()) {
+            submitRunFrame();
+            return;
+        }
+        endRun();
+        long nanos = System.nanoTime() - a.startNanos;
+        double secs = nanos / 1e9;
+        lastRenderTime = seconds(nanos);
+        updateTitle();
+        status.progress.setValue(status.progress.getMaximum());
+        status.progress.setString("100 %");
+        status.message.setText(String.format(Locale.ROOT,
+                "Rendered %d frame%s of %d × %d in %s  ·  %.1f frames per minute  ·  %s rays/s  ·  %d of %d frames rendered",
+                a.done, a.done == 1 ? "" : "s", s.width(), s.height(), seconds(nanos), secs > 0 ? 60 * a.done / secs : 0,
+                millions(secs > 0 ? a.rays / secs : 0), frames.count(), a.animation.frames()));
+    }
+
+    /**
+     * What the scene's text says of its frames, from a render or from checking the text: shows
+     * the frame bar for an animation, hides it for a still.
+     */
+    private void setAnimation(Animation a) {
+        if (a.equals(animation)) {
+            return;
+        }
+        animation = a;
+        boolean animated = !a.isStill();
+        if (animated) {
+            currentFrame = Math.max(1, Math.min(currentFrame, a.frames()));
+            frameBar.setAnimation(a.frames(), a.fps());
+            frameBar.setFrame(currentFrame);
+            updateFrameMarks();
+            if (playTimer.isRunning()) {
+                playTimer.setDelay(playDelay(a.fps()));
+            }
+        } else {
+            stopPlaying();
+            currentFrame = 1;
+        }
+        if (frameBar.isVisible() != animated) {
+            frameBar.setVisible(animated);
+            frameBar.getParent().revalidate();
+        }
+        renderAction.putValue(Action.NAME, animated ? "Render Frame" : "Render");
+        updateAnimationActions();
+    }
+
+    Animation animation() {
+        return animation;
+    }
+
+    /** Enables what applies: playing and stepping for an animation, not while it renders; export with frames. */
+    private void updateAnimationActions() {
+        boolean animated = !animation.isStill(), running = run != null;
+        for (Action a : new Action[] {playAction, previousFrameAction, nextFrameAction, firstFrameAction,
+                lastFrameAction, renderAnimationAction}) {
+            a.setEnabled(animated && !running);
+        }
+        exportAnimationAction.setEnabled(!frames.isEmpty() && !running);
+        frameBar.setScrubbing(!running);
+    }
+
+    /** Marks on the slider the frames kept. */
+    private void updateFrameMarks() {
+        frameBar.setRendered(frames.numbers());
+        updateHeld();
+        updateAnimationActions();
+    }
+
+    /** Lets go of the frames kept. */
+    private void discardFrames() {
+        stopPlaying();
+        if (frames.key() != null) {
+            frames.clear();
+            updateFrameMarks();
+        }
+    }
+
+    /** The frames kept (for tests). */
+    FrameStore frames() {
+        return frames;
+    }
+
+    FrameBar frameBar() {
+        return frameBar;
+    }
+
+    /** The frame the frame bar is on. */
+    int currentFrame() {
+        return currentFrame;
+    }
+
+    boolean playing() {
+        return playTimer.isRunning();
+    }
+
+    /** Whether a Render Animation is in progress. */
+    boolean renderingAnimation() {
+        return run != null;
+    }
+
+    /** Goes to frame {@code n} (the slider, the frame number typed, the first and last frame). */
+    void chooseFrame(int n) {
+        if (animation.isStill() || run != null) {
+            frameBar.setFrame(currentFrame);
+            return;
+        }
+        n = Math.max(1, Math.min(n, animation.frames()));
+        if (controller.busy()) {
+            // a frame rendering alone gives way to the frame asked for
+            controller.cancel();
+        }
+        currentFrame = n;
+        frameBar.setFrame(n);
+        showFrame(n);
+    }
+
+    private void stepFrame(int by) {
+        chooseFrame(currentFrame + by);
+    }
+
+    /** Shows frame {@code n} if it is kept; else says that it is not rendered over the image shown. */
+    private void showFrame(int n) {
+        Rendering k = frames.get(n);
+        if (k != null) {
+            display(k);
+            return;
+        }
+        if (shown != null) {
+            view.setBanner(String.format(Locale.ROOT, "Frame %d is not rendered (this is frame %d): Render Frame (%s)"
+                    + " renders it", n, shown.frame.number(), Shortcuts.describe((KeyStroke) renderAction.getValue(
+                    Action.ACCELERATOR_KEY))));
+        }
+        status.message.setText(String.format(Locale.ROOT, "Frame %d of %d is not rendered yet", n, animation.frames()));
+    }
+
+    /** Shows the kept frame {@code k} in place of the render shown. */
+    private void display(Rendering k) {
+        Rendering before = shown;
+        stoppedRun = null;
+        setShown(k, frames.key());
+        if (before != null && !before.finished()) {
+            // its render was cancelled: its end is not shown
+            frameTimer.stop();
+            renderIdle();
+        }
+        if (!k.view().equals(viewTransform)) {
+            k.setView(viewTransform);
+        }
+        view.show(k.image, null, false, true);
+        view.setProgressive(false);
+        view.setBanner(null);
+        saveImageAction.setEnabled(true);
+        if (inspected != null && (inspected.x >= k.image.getWidth() || inspected.y >= k.image.getHeight())) {
+            inspected = null;
+            inspector.clear();
+        }
+        view.setInspected(inspected);
+        if (!playTimer.isRunning()) {
+            shownFrameSettled();
+        }
+        updateHeld();
+    }
+
+    /** The frame shown stays: the inspector, the histogram and the comparison follow it. */
+    private void shownFrameSettled() {
+        updateHistogram();
+        if (history.selected() != null) {
+            compareWith(history.selected(), history.mode());
+        }
+        if (inspected != null) {
+            explain(inspected.x, inspected.y, false);
+        }
+        if (shown != null && !animation.isStill()) {
+            RenderStats st = shown.stats();
+            status.message.setText(String.format(Locale.ROOT, "Frame %d of %d%s", shown.frame.number(),
+                    animation.frames(), st != null && st.completed() ? "  ·  rendered in " + seconds(st.nanos()) : ""));
+        }
+    }
+
+    /** Makes {@code r} the render shown; a kept frame no longer shown lets go of its scene. */
+    private void setShown(Rendering r, FrameStore.Key key) {
+        Rendering old = shown;
+        shown = r;
+        shownKey = key;
+        if (old != null && old != r && frames.contains(old)) {
+            old.letGoOfScene();
+        }
+    }
+
+    private static int playDelay(double fps) {
+        return (int) Math.max(1, Math.round(1000 / fps));
+    }
+
+    /** Plays the frames rendered, or pauses. */
+    private void togglePlay() {
+        if (playTimer.isRunning()) {
+            stopPlaying();
+            return;
+        }
+        if (animation.isStill() || run != null) {
+            return;
+        }
+        if (frames.isEmpty()) {
+            status.message.setText("No frame is rendered yet: Render Animation ("
+                    + Shortcuts.describe((KeyStroke) renderAnimationAction.getValue(Action.ACCELERATOR_KEY))
+                    + ") renders them");
+            return;
+        }
+        if (controller.busy()) {
+            controller.cancel();
+        }
+        if (!frames.has(currentFrame)) {
+            currentFrame = frames.first();
+            frameBar.setFrame(currentFrame);
+        }
+        display(frames.get(currentFrame));
+        int delay = playDelay(animation.fps());
+        playTimer.setDelay(delay);
+        playTimer.setInitialDelay(delay);
+        playTimer.start();
+        playAction.putValue(Action.NAME, "Pause");
+        playAction.putValue(Action.SMALL_ICON, Icons.of(Icons.Shape.PAUSE));
+        status.message.setText(String.format(Locale.ROOT, "Playing %d rendered frame%s at %s fps, looping",
+                frames.count(), frames.count() == 1 ? "" : "s", FrameBar.fpsText(animation.fps())));
+    }
+
+    private void stopPlaying() {
+        if (!playTimer.isRunning()) {
+            return;
+        }
+        playTimer.stop();
+        playAction.putValue(Action.NAME, "Play");
+        playAction.putValue(Action.SMALL_ICON, Icons.of(Icons.Shape.PLAY));
+        if (shown != null && frames.contains(shown)) {
+            shownFrameSettled();
+        }
+    }
+
+    /** The play timer's step: the next frame rendered, going round. */
+    private void playNext() {
+        int n = frames.next(currentFrame);
+        if (n < 0 || animation.isStill()) {
+            stopPlaying();
+            return;
+        }
+        currentFrame = n;
+        frameBar.setFrame(n);
+        display(frames.get(n));
+    }
+
+    /** Export Animation: the frames rendered as numbered files or a GIF, chosen in a dialog. */
+    private void exportAnimation() {
+        if (frames.isEmpty()) {
+            return;
+        }
+        int count = frames.animation().frames();
+        Path dir = Path.of(prefs.get("dir.images", System.getProperty("user.dir")));
+        AnimationExport.Target target;
+        try {
+            target = AnimationExport.ask(this, dir.resolve(baseName() + "-####.png"), count);
+        } catch (IllegalArgumentException e) {
+            error("Cannot export the animation", e.getMessage());
+            return;
+        }
+        if (target == null) {
+            return;
+        }
+        List<Integer> numbers = frames.inOrder().stream().map(r -> r.frame.number()).toList();
+        List<Path> existing = AnimationExport.existing(target, numbers);
+        if (!existing.isEmpty()) {
+            String what = existing.size() == 1 ? existing.get(0).getFileName() + " already exists."
+                    : existing.size() + " of the files already exist (" + existing.get(0).getFileName() + ", …).";
+            if (JOptionPane.showConfirmDialog(this, what + "\nDo you want to replace "
+                            + (existing.size() == 1 ? "it" : "them") + "?", "Replace Files", JOptionPane.YES_NO_OPTION,
+                    JOptionPane.WARNING_MESSAGE) != JOptionPane.YES_OPTION) {
+                return;
+            }
+        }
+        exportAnimationTo(target);
+    }
+
+    /** Writes the frames kept to {@code target} on a background thread; completes when written. */
+    CompletableFuture<Void> exportAnimationTo(AnimationExport.Target target) {
+        List<Rendering> list = frames.inOrder();
+        int count = frames.animation().frames();
+        double fps = frames.animation().fps();
+        String first = target.file(list.get(0).frame.number()).getFileName().toString();
+        String last = target.file(list.get(list.size() - 1).frame.number()).getFileName().toString();
+        status.message.setText("Exporting " + list.size() + " frames…");
+        return CompletableFuture.runAsync(() -> {
+            try {
+                AnimationExport.write(list, target, fps, n -> SwingUtilities.invokeLater(() -> status.message.setText(
+                        String.format(Locale.ROOT, "Exporting frame %d of %d…", Math.min(n + (target.gif() ? 1 : 0),
+                                list.size()), list.size()))));
+                SwingUtilities.invokeLater(() -> {
+                    Path parent = target.path().toAbsolutePath().getParent();
+                    if (parent != null) {
+                        prefs.put("dir.images", parent.toString());
+                    }
+                    String missing = list.size() < count ? " (" + (count - list.size()) + " of the " + count
+                            + " frames are not rendered)" : "";
+                    status.message.setText(target.gif()
+                            ? String.format(Locale.ROOT, "Exported %s: %d frames at %s fps%s", first, list.size(),
+                                    FrameBar.fpsText(fps), missing)
+                            : String.format(Locale.ROOT, "Exported %d frames: %s … %s (%s, 8-bit)%s", list.size(), first,
+                                    last, target.format().name(), missing));
+                });
+            } catch (IOException | RuntimeException | OutOfMemoryError e) {
+                String why = e instanceof OutOfMemoryError ? RenderMemory.outOfMemory("writing the frames")
+                        : String.valueOf(e.getMessage());
+                SwingUtilities.invokeLater(() -> {
+                    status.message.setText("The animation was not exported: " + why);
+                    error("Cannot export the animation", why);
+                });
+                throw new java.util.concurrent.CompletionException(e);
+            }
+        }, inspectorThread);
     }
 
     /**
@@ -788,12 +1335,14 @@ final class MainFrame extends JFrame implements RenderController.Events {
     private void checkNow() {
         String text = editor.text();
         String name = errorFileName;
-        Path base = file != null ? file.toAbsolutePath().getParent() : Path.of("").toAbsolutePath();
+        Path base = baseDir();
+        raytracer.scene.Frame frame = frameToRender(currentFrame);
         long id = ++checkGeneration;
         checker.execute(() -> {
             List<SceneError> errors;
+            Animation read = null;
             try {
-                options.compiler().compile(text, name, base);
+                read = options.compiler().compile(text, name, base, frame).settings().animation();
                 errors = List.of();
             } catch (raytracer.lang.SceneException e) {
                 errors = e.errors();
@@ -801,9 +1350,13 @@ final class MainFrame extends JFrame implements RenderController.Events {
                 return; // reported when the scene is rendered
             }
             List<SceneError> found = errors;
+            Animation frames = read;
             SwingUtilities.invokeLater(() -> {
                 if (id == checkGeneration && text.equals(editor.text()) && name.equals(errorFileName)) {
                     showErrors(found);
+                    if (frames != null && run == null) {
+                        setAnimation(frames);
+                    }
                 }
             });
         });
@@ -817,13 +1370,16 @@ final class MainFrame extends JFrame implements RenderController.Events {
     }
 
     private void cancel() {
+        AnimationRun a = run;
+        endRun();
         controller.cancel();
         if (shown != null && !shown.finished()) {
+            stoppedRun = a;
             status.message.setText("Cancelling…");
         } else {
             status.progress.setIndeterminate(false);
             cancelAction.setEnabled(false);
-            status.message.setText("Cancelled");
+            status.message.setText(a != null ? runStopped(a) : "Cancelled");
         }
     }
 
@@ -833,10 +1389,13 @@ final class MainFrame extends JFrame implements RenderController.Events {
             return;
         }
         reportedRequest = request;
+        AnimationRun a = run;
+        endRun();
         showErrors(errors);
         bottomTabs.setSelectedComponent(problems);
         renderIdle();
-        status.message.setText(errors.size() + (errors.size() == 1 ? " error" : " errors")
+        status.message.setText((a != null ? "Render Animation stopped at frame " + a.frame() + ": " : "")
+                + errors.size() + (errors.size() == 1 ? " error" : " errors")
                 + " in the scene" + (shown != null ? ": the last image is kept" : ""));
         String failed = requestFiles.getOrDefault(request, errorFileName);
         if (shown != null && shownFileName != null && !shownFileName.equals(failed)) {
@@ -861,7 +1420,14 @@ final class MainFrame extends JFrame implements RenderController.Events {
             return;
         }
         reportedRequest = request;
+        AnimationRun a = run;
+        endRun();
         renderIdle();
+        if (a != null) {
+            String m = Character.toLowerCase(message.charAt(0)) + message.substring(1);
+            message = a.done == 0 ? "Render Animation not started: " + m
+                    : "Render Animation stopped at frame " + a.frame() + ": " + m;
+        }
         status.message.setText(message);
         if (shown == null) {
             view.setEmptyText(message.replaceFirst(": ", ":\n"));
@@ -869,12 +1435,20 @@ final class MainFrame extends JFrame implements RenderController.Events {
     }
 
     @Override
-    public long releasableBytes() {
-        return heldBytes;
+    public long releasableBytes(RenderController.Request request) {
+        return heldBytes + (request.replacesKept() ? keptBytes : 0);
     }
 
     @Override
-    public void releaseImages() {
+    public String heldNote() {
+        return keptNote;
+    }
+
+    @Override
+    public void releaseImages(RenderController.Request request) {
+        if (request.replacesKept()) {
+            discardFrames();
+        }
         history.clear();
         view.setCompare(null, ImageView.Compare.OFF);
         view.release();
@@ -888,13 +1462,23 @@ final class MainFrame extends JFrame implements RenderController.Events {
     }
 
     private void updateHeld() {
-        long bytes = history.bytes();
+        // what the frames hold is counted once, as theirs
+        java.util.Set<BufferedImage> keptImages = frames.images();
+        long bytes = 0;
+        boolean shownCounted = false;
         Rendering r = shown;
-        if (r != null && !history.entries().isEmpty() && history.entries().get(0).image() == r.image) {
-            heldBytes = bytes;
-            return;
+        for (HistoryStrip.Entry e : history.entries()) {
+            if (!keptImages.contains(e.image())) {
+                bytes += e.bytes();
+            }
+            shownCounted |= r != null && e.image() == r.image;
         }
-        if (r != null) {
+        long kept = frames.bytes();
+        keptBytes = kept;
+        keptNote = frames.isEmpty() ? "" : String.format(Locale.ROOT, ". The window keeps %d rendered frame%s (%s):"
+                + " export them (File > Export Animation…); rendering an edited scene lets them go", frames.count(),
+                frames.count() == 1 ? "" : "s", RenderMemory.size(kept));
+        if (r != null && !shownCounted && !keptImages.contains(r.image)) {
             bytes += 4L * r.image.getWidth() * r.image.getHeight();
             Framebuffer fb = r.framebuffer();
             if (fb != null) {
@@ -916,7 +1500,36 @@ final class MainFrame extends JFrame implements RenderController.Events {
     @Override
     public void renderStarted(long request, Rendering r) {
         showErrors(List.of());
-        shown = r;
+        FrameStore.Key key = requestKeys.get(request);
+        requestKeys.keySet().removeIf(k -> k <= request);
+        stopPlaying();
+        Animation a = r.settings.animation();
+        if (a.isStill()) {
+            discardFrames();
+            keepShown = false;
+        } else {
+            // a whole frame joins the frames of its text; a region only over that very frame kept
+            Rendering same = frames.matches(key) ? frames.get(r.frame.number()) : null;
+            keepShown = key != null && (r.region == null || same != null && r.base == same.framebuffer());
+            if (key != null && !frames.matches(key)) {
+                frames.reset(key, a);
+            }
+            if (run != null && run.animation.frames() != a.frames()) {
+                // the text has another number of frames than was known when the run began
+                run.animation = a;
+                run.todo = allFrames(a.frames());
+                run.index = r.frame.number() - 1;
+            }
+        }
+        shownByRun = run != null;
+        setAnimation(a);
+        if (!a.isStill()) {
+            currentFrame = r.frame.number();
+            frameBar.setFrame(currentFrame);
+            frameBar.setRendering(run != null ? currentFrame : -1);
+            updateFrameMarks();
+        }
+        setShown(r, key);
         shownFileName = requestFiles.getOrDefault(request, errorFileName);
         requestFiles.keySet().removeIf(k -> k <= request);
         view.setBanner(null);
@@ -950,7 +1563,21 @@ final class MainFrame extends JFrame implements RenderController.Events {
         view.setProgressive(false);
         RenderStats s = r.stats();
         cancelAction.setEnabled(controller.busy());
-        if (s.outcome() != RenderStats.Outcome.FAILED && r.framebuffer() != null) {
+        if (s.completed() && keepShown && frames.matches(shownKey) && !r.settings.animation().isStill()) {
+            frames.put(r);
+            updateFrameMarks();
+        }
+        frameBar.setRendering(-1);
+        AnimationRun a = run;
+        if (a != null && shownByRun) {
+            if (s.completed()) {
+                updateHistogram();
+                runFrameDone(a, s);
+                return;
+            }
+            endRun();
+        }
+        if (s.outcome() != RenderStats.Outcome.FAILED && r.framebuffer() != null && !shownByRun) {
             history.add(new HistoryStrip.Entry(r.image, r.framebuffer(), String.format(Locale.ROOT, "%s, %d × %d, %s%s",
                     fileName(shownFileName == null ? errorFileName : shownFileName), s.width(), s.height(),
                     seconds(s.nanos()), s.completed() ? "" : " (cancelled)")));
@@ -973,6 +1600,14 @@ final class MainFrame extends JFrame implements RenderController.Events {
                 }
             }
             case CANCELLED -> {
+                if (stoppedRun != null) {
+                    AnimationRun stopped = stoppedRun;
+                    stoppedRun = null;
+                    status.progress.setValue(0);
+                    status.progress.setString("");
+                    status.message.setText(runStopped(stopped));
+                    return;
+                }
                 if (reportedRequest == latestRequest) {
                     // cancelled for a request whose errors the status bar already shows
                     status.progress.setValue(0);
@@ -1019,13 +1654,27 @@ final class MainFrame extends JFrame implements RenderController.Events {
         lastStatusNanos = now;
         int done = r.tilesDone(), total = r.tilesTotal();
         double fraction = (double) done / total;
+        RenderSettings rs = r.settings;
+        AnimationRun a = run;
+        if (a != null && shownByRun) {
+            // the bar and the time left are the whole run's: frames done, and the share of this one
+            double f = (a.index + fraction) / a.todo.size();
+            status.progress.setValue((int) Math.round(f * status.progress.getMaximum()));
+            status.progress.setString((int) Math.floor(100 * f) + " %");
+            long elapsed = now - a.startNanos;
+            String leftText = f > 0 && elapsed > 300_000_000L
+                    ? "  ·  about " + seconds((long) (elapsed * (1 - f) / f)) + " left" : "";
+            status.message.setText(String.format(Locale.ROOT, "Rendering frame %d (%d of %d)  ·  %d × %d  ·  %s elapsed%s",
+                    r.frame.number(), a.index + 1, a.todo.size(), rs.width(), rs.height(), seconds(elapsed), leftText));
+            return;
+        }
         status.progress.setValue((int) Math.round(fraction * status.progress.getMaximum()));
         status.progress.setString(percent(done, total) + " %");
         long elapsed = r.elapsedNanos();
         long left = timeLeft(now, r.pixelsDone(), r.pixelsTotal());
         String leftText = left >= 0 && elapsed > 300_000_000L ? "  ·  about " + seconds(left) + " left" : "";
-        RenderSettings rs = r.scene.settings();
-        status.message.setText(String.format(Locale.ROOT, "Rendering %d × %d%s  ·  %s elapsed%s  ·  %d of %d tiles",
+        status.message.setText(String.format(Locale.ROOT, "Rendering %s%d × %d%s  ·  %s elapsed%s  ·  %d of %d tiles",
+                r.frame.count() > 1 ? "frame " + r.frame.number() + " of " + r.frame.count() + "  ·  " : "",
                 rs.width(), rs.height(), r.region != null ? " (region " + r.region.width() + " × " + r.region.height() + ")" : "",
                 seconds(elapsed), leftText, done, total));
     }
@@ -1249,7 +1898,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         status.message.setText("Saving " + target.getFileName() + "…");
         CompletableFuture.runAsync(() -> {
             try {
-                raytracer.math.Rgb bg = r.scene.background();
+                raytracer.math.Rgb bg = r.background;
                 ImageFiles.write(PixelRows.of(fb), target, choice.format(),
                         choice.options().withBackground(bg.r(), bg.g(), bg.b()));
                 SwingUtilities.invokeLater(() -> {
@@ -1305,17 +1954,26 @@ final class MainFrame extends JFrame implements RenderController.Events {
 
     /** Shows in the inspector how pixel (x, y) of the image shown got its colour. */
     void inspect(int x, int y) {
+        explain(x, y, true);
+    }
+
+    /** As {@link #inspect}; {@code showTab}: brings the inspector's tab to the front. */
+    private void explain(int x, int y, boolean showTab) {
         Rendering r = shown;
         if (r == null) {
             return;
         }
         inspected = new Point(x, y);
         view.setInspected(inspected);
-        bottomTabs.setSelectedComponent(inspector);
-        Scene scene = r.scene;
+        if (showTab) {
+            bottomTabs.setSelectedComponent(inspector);
+        }
+        FrameStore.Key key = shownKey;
         CompletableFuture.supplyAsync(() -> {
+            raytracer.render.PreparedScene prepared = preparedFor(r, key);
+            Scene scene = prepared.scene();
             PrimaryRays camera = new PrimaryRays(scene.camera(), scene.settings().width(), scene.settings().height());
-            ShadingTrace trace = new Tracer(r.prepared).explain(camera.through(x + 0.5, y + 0.5));
+            ShadingTrace trace = new Tracer(prepared).explain(camera.through(x + 0.5, y + 0.5));
             Framebuffer fb = r.framebuffer();
             Rgb value = fb != null && r.rendered(x, y) ? new Rgb(fb.get(x, y, 0), fb.get(x, y, 1), fb.get(x, y, 2)) : null;
             return new InspectorReport.Pixel(x, y, value, scene.settings(), trace);
@@ -1323,7 +1981,40 @@ final class MainFrame extends JFrame implements RenderController.Events {
             if (shown == r && inspected != null && inspected.x == x && inspected.y == y) {
                 inspector.show(p);
             }
-        }));
+        })).exceptionally(e -> {
+            Throwable cause = e instanceof java.util.concurrent.CompletionException && e.getCause() != null ? e.getCause() : e;
+            String why = cause instanceof raytracer.lang.SceneException se && !se.errors().isEmpty()
+                    ? se.errors().get(0).message() : String.valueOf(cause.getMessage());
+            SwingUtilities.invokeLater(() -> status.message.setText("The pixel cannot be explained: " + why));
+            return null;
+        });
+    }
+
+    /**
+     * The prepared scene of {@code r}, or, once {@code r} has let go of it (a frame kept among
+     * many), the same frame built and prepared again from what it was rendered from, {@code key}.
+     * On the inspector thread.
+     */
+    private raytracer.render.PreparedScene preparedFor(Rendering r, FrameStore.Key key) {
+        raytracer.render.PreparedScene p = r.prepared();
+        if (p != null) {
+            return p;
+        }
+        if (explainedFor == r) {
+            return explainedScene;
+        }
+        if (key == null) {
+            throw new IllegalStateException("the scene of this image is no longer known");
+        }
+        try {
+            Scene s = options.compiler().compile(key.source(), key.fileName(), key.baseDir(), r.frame);
+            s = s.withSettings(key.settings().applyTo(s.settings()));
+            explainedScene = new raytracer.render.PreparedScene(s);
+            explainedFor = r;
+            return explainedScene;
+        } catch (raytracer.lang.SceneException e) {
+            throw new java.util.concurrent.CompletionException(e);
+        }
     }
 
     private void showZoom() {
@@ -1353,6 +2044,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     /** Stops everything and closes the window without asking (also for tests). */
     void close() {
         frameTimer.stop();
+        playTimer.stop();
+        run = null;
         checkTimer.stop();
         checker.shutdownNow();
         controller.shutdown();
@@ -1362,6 +2055,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         // images and framebuffers from staying with it
         view.release();
         shown = null;
+        frames.clear();
         dispose();
     }
 

@@ -6,8 +6,11 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.atomic.AtomicInteger;
 import javax.swing.SwingUtilities;
+import raytracer.input.InputFiles;
 import raytracer.lang.SceneError;
 import raytracer.lang.SceneException;
+import raytracer.lang.SceneFiles;
+import raytracer.lang.SceneParser;
 import raytracer.render.Framebuffer;
 import raytracer.render.PreparedScene;
 import raytracer.render.Region;
@@ -15,6 +18,8 @@ import raytracer.render.RenderMemory;
 import raytracer.render.RenderException;
 import raytracer.render.RenderJob;
 import raytracer.render.Renderer;
+import raytracer.scene.Animation;
+import raytracer.scene.Frame;
 import raytracer.scene.RenderSettings;
 import raytracer.scene.Scene;
 
@@ -27,9 +32,19 @@ import raytracer.scene.Scene;
  */
 final class RenderController {
 
-    /** Parses scene text; {@code SceneParser::parse} in the program. */
+    /** Builds a frame of the scene written in some text; {@link #standard} in the program. */
+    @FunctionalInterface
     interface SceneCompiler {
-        Scene compile(String source, String fileName, Path baseDir) throws SceneException;
+        /**
+         * Frame {@code frame} of the scene written in {@code source} ({@link Frame#STILL} for a
+         * still, or when the number of frames is not known yet).
+         */
+        Scene compile(String source, String fileName, Path baseDir, Frame frame) throws SceneException;
+
+        /** The scene language, reading the files the scene names from {@code baseDir}. */
+        static Scene standard(String source, String fileName, Path baseDir, Frame frame) throws SceneException {
+            return SceneParser.parse(source, fileName, SceneFiles.folder(baseDir, new InputFiles()), frame);
+        }
     }
 
     /**
@@ -40,12 +55,27 @@ final class RenderController {
      * @param base     the framebuffer of the image on screen, kept outside the region (or null)
      * @param coverage whether to measure coverage (alpha)
      * @param view     how linear values are shown
+     * @param frame    the frame to render, numbered among the frames the window believes the
+     *                 scene has; when the scene has another number of frames, it is built again
+     *                 for the same frame number (or its last frame) of its own count
+     * @param keep     how many frames of this size the window is about to keep, this one
+     *                 included (a whole animation: all of them), checked against the memory
+     *                 before anything is rendered; 1 for one render
+     * @param replacesKept whether the frames the window keeps go once this render starts (they
+     *                 are another scene's), so that their memory counts as free
      */
     record Request(String source, String fileName, Path baseDir, WindowSettings settings,
                    java.awt.image.BufferedImage shown, Region region, Framebuffer base, boolean coverage,
-                   ViewTransform view) {
+                   ViewTransform view, Frame frame, int keep, boolean replacesKept) {
+        Request {
+            if (keep < 1) {
+                throw new IllegalArgumentException("keep must be at least 1: " + keep);
+            }
+        }
+
         Request(String source, String fileName, Path baseDir, WindowSettings settings, java.awt.image.BufferedImage shown) {
-            this(source, fileName, baseDir, settings, shown, null, null, false, ViewTransform.IDENTITY);
+            this(source, fileName, baseDir, settings, shown, null, null, false, ViewTransform.IDENTITY, Frame.STILL, 1,
+                    false);
         }
     }
 
@@ -63,13 +93,25 @@ final class RenderController {
         /** A render has ended, completely or not. */
         void renderFinished(Rendering rendering);
 
-        /** Bytes that {@link #releaseImages} would free (read from the loader thread). */
-        default long releasableBytes() {
+        /** Bytes that {@link #releaseImages} would free for {@code request} (read from the loader thread). */
+        default long releasableBytes(Request request) {
             return 0;
         }
 
-        /** Lets go of the images kept (shown, history) so that a new render fits in memory. Event thread. */
-        default void releaseImages() {
+        /**
+         * Lets go of the images kept (shown, history, and the frames kept when the request
+         * replaces them) so that a new render fits in memory. Event thread.
+         */
+        default void releaseImages(Request request) {
+        }
+
+        /**
+         * What the window keeps in memory beyond the image shown, for a message that says a
+         * render does not fit ("; 12 rendered frames are kept, 140 MB"), or "" (read from the
+         * loader thread).
+         */
+        default String heldNote() {
+            return "";
         }
     }
 
@@ -172,8 +214,15 @@ final class RenderController {
             return;
         }
         Scene scene;
+        Frame frame = request.frame();
         try {
-            scene = compiler.compile(request.source(), request.fileName(), request.baseDir());
+            scene = compiler.compile(request.source(), request.fileName(), request.baseDir(), frame);
+            Animation animation = scene.settings().animation();
+            if (animation.frames() != frame.count()) {
+                // the text has another number of frames than the window knew: build the frame of its own count
+                frame = animation.isStill() ? Frame.STILL : animation.frame(Math.min(frame.number(), animation.frames()));
+                scene = compiler.compile(request.source(), request.fileName(), request.baseDir(), frame);
+            }
         } catch (SceneException e) {
             post(() -> events.sceneFailed(id, e.errors()));
             return;
@@ -202,18 +251,23 @@ final class RenderController {
         if (base != null && (base.width() != settings.width() || base.height() != settings.height() || region == null)) {
             base = null;
         }
-        long needed = bytesFor(settings, region, request.coverage());
+        int keep = request.keep();
+        // a whole animation: every frame it keeps, of the size of this one (each is a render of its own)
+        long needed = keep > 1 ? keep * bytesFor(settings, null, request.coverage()) : bytesFor(settings, region,
+                request.coverage());
         RenderMemory.Estimate estimate = RenderMemory.checkCollecting(needed);
         if (!estimate.fits()) {
-            String what = String.format(java.util.Locale.ROOT, "A %d × %d render", settings.width(), settings.height());
-            if (needed + RenderMemory.margin(estimate.max()) > estimate.available() + events.releasableBytes()) {
-                String message = estimate.message(what);
+            String what = keep > 1
+                    ? String.format(java.util.Locale.ROOT, "Keeping %d frames of %d × %d", keep, settings.width(), settings.height())
+                    : String.format(java.util.Locale.ROOT, "A %d × %d render", settings.width(), settings.height());
+            if (needed + RenderMemory.margin(estimate.max()) > estimate.available() + events.releasableBytes(request)) {
+                String message = estimate.message(what) + events.heldNote();
                 post(() -> events.sceneProblem(id, message));
                 return;
             }
             // the images kept would not leave room for the new one: let them go first
             try {
-                SwingUtilities.invokeAndWait(events::releaseImages);
+                SwingUtilities.invokeAndWait(() -> events.releaseImages(request));
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
                 return;
@@ -223,10 +277,11 @@ final class RenderController {
             shown = null;
             base = null;
             region = null;
-            needed = bytesFor(settings, null, request.coverage());
+            needed = keep > 1 ? keep * bytesFor(settings, null, request.coverage())
+                    : bytesFor(settings, null, request.coverage());
             estimate = RenderMemory.checkCollecting(needed);
             if (!estimate.fits()) {
-                String message = estimate.message(what);
+                String message = estimate.message(what) + events.heldNote();
                 post(() -> events.sceneProblem(id, message));
                 return;
             }
@@ -243,7 +298,7 @@ final class RenderController {
         }
         int threads = request.settings().threads();
         Rendering rendering = new Rendering(s, scene.settings(), prepared, threads, shown, region, base,
-                request.view(), events::renderFinished);
+                request.view(), frame, events::renderFinished);
         Renderer.Options options = Renderer.Options.WHOLE.withRegion(region).withBase(base)
                 .withCoverage(request.coverage());
         synchronized (lock) {

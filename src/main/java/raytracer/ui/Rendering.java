@@ -11,6 +11,7 @@ import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Consumer;
 import javax.swing.SwingUtilities;
+import raytracer.math.Rgb;
 import raytracer.render.Framebuffer;
 import raytracer.render.Region;
 import raytracer.render.TileOrder;
@@ -19,6 +20,7 @@ import raytracer.render.RenderJob;
 import raytracer.render.RenderStats;
 import raytracer.render.Tile;
 import raytracer.render.TileListener;
+import raytracer.scene.Frame;
 import raytracer.scene.RenderSettings;
 import raytracer.scene.Scene;
 
@@ -32,11 +34,20 @@ import raytracer.scene.Scene;
  */
 final class Rendering implements TileListener {
 
-    /** The scene rendered, with the window's settings applied. */
-    final Scene scene;
+    /**
+     * The scene rendered, with the window's settings applied, and its prepared form: null once
+     * let go ({@link #letGoOfScene}), for a frame kept among many.
+     */
+    private volatile Scene scene;
+    private volatile PreparedScene prepared;
+    /** The settings of the scene rendered (the window's applied). */
+    final RenderSettings settings;
+    /** The scene's background, the colour of pixels no object covers in an image with alpha. */
+    final Rgb background;
     /** The render settings as the scene file gives them, before the window's overrides. */
     final RenderSettings written;
-    final PreparedScene prepared;
+    /** The frame of the animation rendered ({@link Frame#STILL} for a still). */
+    final Frame frame;
     final int threads;
     /**
      * What the window shows (opaque RGB, fast to draw): the finished tiles' pixels, and where no
@@ -64,6 +75,8 @@ final class Rendering implements TileListener {
     private volatile long startNanos = System.nanoTime();
     private volatile RenderJob job;
     private volatile RenderStats stats;
+    /** The framebuffer once the job is let go of. */
+    private volatile Framebuffer kept;
 
     /**
      * @param previous   the image shown before, drawn dimmed where this render has not drawn yet
@@ -72,17 +85,21 @@ final class Rendering implements TileListener {
      */
     Rendering(Scene scene, RenderSettings written, PreparedScene prepared, int threads, BufferedImage previous,
               Consumer<Rendering> onFinished) {
-        this(scene, written, prepared, threads, previous, null, null, ViewTransform.IDENTITY, onFinished);
+        this(scene, written, prepared, threads, previous, null, null, ViewTransform.IDENTITY, Frame.STILL, onFinished);
     }
 
     /**
      * @param region the pixels to render (null: all); outside them the image shows {@code previous}
      *               as it is, and the framebuffer reads {@code base}
+     * @param frame  the frame of the animation that {@code scene} is
      */
     Rendering(Scene scene, RenderSettings written, PreparedScene prepared, int threads, BufferedImage previous,
-              Region region, Framebuffer base, ViewTransform view, Consumer<Rendering> onFinished) {
+              Region region, Framebuffer base, ViewTransform view, Frame frame, Consumer<Rendering> onFinished) {
         this.scene = scene;
+        this.settings = scene.settings();
+        this.background = scene.background();
         this.written = written;
+        this.frame = frame;
         this.prepared = prepared;
         this.threads = threads;
         this.onFinished = onFinished;
@@ -179,15 +196,59 @@ final class Rendering implements TileListener {
         this.job = job;
     }
 
-    /** The job, or null in the instant before it starts. */
+    /** The job, or null in the instant before it starts and once let go of. */
     RenderJob job() {
         return job;
     }
 
     /** The renderer's framebuffer (linear values), or null before the job starts. */
     Framebuffer framebuffer() {
+        Framebuffer f = kept;
+        if (f != null) {
+            return f;
+        }
         RenderJob j = job;
         return j == null ? null : j.framebuffer();
+    }
+
+    /** The scene rendered, or null once let go of. */
+    Scene scene() {
+        return scene;
+    }
+
+    /** The scene prepared for rendering, or null once let go of. */
+    PreparedScene prepared() {
+        return prepared;
+    }
+
+    /**
+     * Lets go of the scene, its prepared form and the job (which holds it), keeping the image,
+     * the framebuffer and the figures: what a frame kept among many needs, without the memory of
+     * its meshes and their acceleration structure. Only once the render has ended.
+     */
+    void letGoOfScene() {
+        if (!finished()) {
+            return;
+        }
+        RenderJob j = job;
+        if (j != null) {
+            kept = j.framebuffer();
+        }
+        job = null;
+        scene = null;
+        prepared = null;
+    }
+
+    /**
+     * Bytes this render holds: the display image and the framebuffer with those it reads through
+     * outside its region.
+     */
+    long bytes() {
+        long b = bytesPerDisplayedPixel() * image.getWidth() * image.getHeight();
+        for (Framebuffer f = framebuffer(); f != null; f = f.base()) {
+            b += Framebuffer.bytesFor(f.part().pixelCount(), f.hasCoverage());
+        }
+        return b;
     }
 
     /** The figures of the ended render, or null while it runs. */

@@ -65,7 +65,7 @@ class WindowRenderTest extends WindowTestSupport {
         window.cleanUp();
         robot = org.assertj.swing.core.BasicRobot.robotWithNewAwtHierarchy();
         frame = edt(() -> {
-            MainFrame f = new MainFrame(new MainFrame.Options(prefs, raytracer.lang.SceneParser::parse));
+            MainFrame f = new MainFrame(new MainFrame.Options(prefs, RenderController.SceneCompiler::standard));
             f.setBounds(20, 20, 1100, 720);
             f.setVisible(true);
             f.openFile(p);
@@ -152,7 +152,7 @@ class WindowRenderTest extends WindowTestSupport {
         run(() -> frame.editor().textArea().setText(HEAD_ON.replace("depth 5", "depth 0")));
         shortcut(KeyEvent.VK_R);
         Rendering third = awaitRenderAfter(second);
-        assertThat(third.scene.settings().depth()).isZero();
+        assertThat(third.settings.depth()).isZero();
         assertThat(edt(() -> frame.getTitle())).startsWith("• head-on.scene");
     }
 }

@@ -9,7 +9,6 @@ import java.util.UUID;
 import java.util.prefs.Preferences;
 import javax.imageio.ImageIO;
 import javax.swing.SwingUtilities;
-import raytracer.lang.SceneParser;
 
 /**
  * Takes the screenshots of docs/window.md: opens the window on the bundled scene with
@@ -17,7 +16,7 @@ import raytracer.lang.SceneParser;
  * the scene, and saves the window as PNG. Run under a display (Xvfb) with:
  *
  * <pre>
- * java -cp TEST_CLASSPATH raytracer.ui.WindowScreenshot OUT.png [inspect X Y | error | compare]
+ * java -cp TEST_CLASSPATH raytracer.ui.WindowScreenshot OUT.png [inspect X Y | error | compare | animation]
  * </pre>
  */
 public final class WindowScreenshot {
@@ -32,7 +31,7 @@ public final class WindowScreenshot {
         MainFrame[] frame = new MainFrame[1];
         SwingUtilities.invokeAndWait(() -> {
             RaytracerWindow.installLookAndFeel();
-            frame[0] = new MainFrame(new MainFrame.Options(prefs, SceneParser::parse));
+            frame[0] = new MainFrame(new MainFrame.Options(prefs, RenderController.SceneCompiler::standard));
             frame[0].setBounds(0, 0, 1360, 860);
             frame[0].setVisible(true);
             frame[0].openDefaultScene();
@@ -61,6 +60,23 @@ public final class WindowScreenshot {
                 f.setView(0.5, false, true);
                 f.showHistogramForTests();
                 f.setEditorShare(0.45);
+            });
+        } else if (mode.equals("animation")) {
+            // the scene made an animation of 24 frames, 15 of them rendered (Render Animation, then Esc)
+            SwingUtilities.invokeAndWait(() -> {
+                f.editor().textArea().setText(f.editor().text().replace("image      { width 640  height 480 }",
+                        "image      { width 640  height 480 }\nanimation  { frames 24  fps 12 }"));
+                f.render();
+            });
+            waitFor(() -> f.animation().frames() == 24 && f.shown().finished() && !f.controller().busy());
+            SwingUtilities.invokeAndWait(f::renderAnimation);
+            waitFor(() -> f.frames().count() >= 15);
+            SwingUtilities.invokeAndWait(() -> f.cancelAction.actionPerformed(null));
+            waitFor(() -> !f.renderingAnimation() && !f.controller().busy() && f.shown().finished());
+            SwingUtilities.invokeAndWait(() -> {
+                f.chooseFrame(9);
+                f.editor().goTo(11, 1, 0);
+                f.setEditorShare(0.6);
             });
         } else if (mode.equals("error")) {
             SwingUtilities.invokeAndWait(() -> {

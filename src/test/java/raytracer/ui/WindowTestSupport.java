@@ -24,7 +24,6 @@ import org.assertj.swing.timing.Timeout;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.io.TempDir;
-import raytracer.lang.SceneParser;
 
 /**
  * Opens a window for each test, with preferences of its own (removed afterwards) so that the
@@ -87,7 +86,7 @@ abstract class WindowTestSupport {
         robot.settings().delayBetweenEvents(10);
         frame = GuiActionRunner.execute(() -> {
             RaytracerWindow.installLookAndFeel();
-            MainFrame f = new MainFrame(new MainFrame.Options(prefs, SceneParser::parse));
+            MainFrame f = new MainFrame(new MainFrame.Options(prefs, compiler()));
             f.setBounds(20, 20, 1100, 720);
             f.setVisible(true);
             return f;
@@ -105,6 +104,11 @@ abstract class WindowTestSupport {
         if (prefs != null) {
             prefs.removeNode();
         }
+    }
+
+    /** How the window builds scenes: the scene language; a test may build them its own way. */
+    RenderController.SceneCompiler compiler() {
+        return RenderController.SceneCompiler::standard;
     }
 
     Path scene(String name, String text) throws IOException {
