@@ -50,7 +50,7 @@ final class FrameBar extends JPanel {
      * @param renderAll    renders every frame
      */
     FrameBar(Action[] transport, Action renderFrame, Action renderAll) {
-        super(new BorderLayout(6, 0));
+        super(new BorderLayout(0, 1));
         setName("frameBar");
         setBorder(BorderFactory.createCompoundBorder(
                 BorderFactory.createMatteBorder(1, 0, 0, 0, UIManager.getColor("Component.borderColor")),
@@ -68,7 +68,7 @@ final class FrameBar extends JPanel {
             }
         });
         spinner.setName("frameNumber");
-        ((JSpinner.DefaultEditor) spinner.getEditor()).getTextField().setColumns(4);
+        ((JSpinner.DefaultEditor) spinner.getEditor()).getTextField().setColumns(3);
         spinner.setToolTipText("The frame shown: type a frame number");
         spinner.addChangeListener(e -> {
             if (!updating) {
@@ -78,21 +78,29 @@ final class FrameBar extends JPanel {
         count.setName("frameCount");
         info.setName("frameInfo");
         info.setEnabled(false);
-        JPanel right = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
-        right.setOpaque(false);
+        JPanel middle = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
+        middle.setOpaque(false);
         JLabel frameLabel = new JLabel("Frame");
         frameLabel.setLabelFor(spinner);
-        right.add(frameLabel);
-        right.add(spinner);
-        right.add(count);
-        right.add(info);
-        JButton one = textButton(renderFrame, "Render Frame", "frameBar.renderFrame");
-        JButton all = textButton(renderAll, "Render Animation", "frameBar.renderAnimation");
-        right.add(one);
-        right.add(all);
-        add(buttons, BorderLayout.WEST);
-        add(slider, BorderLayout.CENTER);
-        add(right, BorderLayout.EAST);
+        middle.add(frameLabel);
+        middle.add(spinner);
+        middle.add(count);
+        JPanel right = new JPanel(new FlowLayout(FlowLayout.RIGHT, 4, 0));
+        right.setOpaque(false);
+        right.add(textButton(renderFrame, "Render Frame", "frameBar.renderFrame"));
+        right.add(textButton(renderAll, "Render Animation", "frameBar.renderAnimation"));
+        // the slider across the whole width, as a timeline; the controls under it
+        JPanel controls = new JPanel(new BorderLayout(6, 0));
+        controls.setOpaque(false);
+        controls.add(buttons, BorderLayout.WEST);
+        controls.add(middle, BorderLayout.CENTER);
+        controls.add(right, BorderLayout.EAST);
+        JPanel timeline = new JPanel(new BorderLayout(8, 0));
+        timeline.setOpaque(false);
+        timeline.add(slider, BorderLayout.CENTER);
+        timeline.add(info, BorderLayout.EAST);
+        add(timeline, BorderLayout.NORTH);
+        add(controls, BorderLayout.CENTER);
         setVisible(false);
     }
 
@@ -219,6 +227,8 @@ final class FrameBar extends JPanel {
 
         FrameSlider() {
             super(1, 1, 1);
+            // one colour for the whole track: the green marks say what is rendered, not a filled part
+            putClientProperty("FlatLaf.style", "trackValueColor: $Slider.trackColor");
         }
 
         @Override
@@ -230,7 +240,7 @@ final class FrameBar extends JPanel {
         @Override
         public Dimension getPreferredSize() {
             Dimension d = super.getPreferredSize();
-            return new Dimension(Math.max(120, d.width), d.height);
+            return new Dimension(Math.max(120, d.width), d.height + 4);
         }
 
         /** FlatLaf's slider, with the marks drawn over its track. */
@@ -243,6 +253,16 @@ final class FrameBar extends JPanel {
                 double cell = t.width / (double) Math.max(1, frames - 1);
                 int w = (int) Math.max(2, Math.ceil(cell));
                 int h = 4, y = t.y + t.height / 2 + 3;
+                Graphics clipped = g.create();
+                clipped.clipRect(t.x, y, t.width, h);
+                try {
+                    paintMarks(clipped, w, h, y);
+                } finally {
+                    clipped.dispose();
+                }
+            }
+
+            private void paintMarks(Graphics g, int w, int h, int y) {
                 g.setColor(RENDERED_MARK);
                 // runs of rendered frames as one rectangle each
                 for (int a = rendered.nextSetBit(getMinimum()); a >= 0 && a <= getMaximum(); ) {

@@ -185,6 +185,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     private volatile String keptNote = "";
     /** The scene prepared again to explain a pixel of a frame whose scene was let go of (inspector thread). */
     private Rendering explainedFor;
+    /** Counts the pixels asked to be explained, so that a request overtaken by a newer one is dropped. */
+    private final java.util.concurrent.atomic.AtomicLong explanations = new java.util.concurrent.atomic.AtomicLong();
     private raytracer.render.PreparedScene explainedScene;
     /** Sliding window of (time, pixels done) for the time-left estimate. */
     private final java.util.ArrayDeque<long[]> progressSamples = new java.util.ArrayDeque<>();
@@ -1166,7 +1168,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
             inspector.clear();
         }
         view.setInspected(inspected);
-        if (!playTimer.isRunning()) {
+        if (!playTimer.isRunning() && !frameBar.slider().getValueIsAdjusting()) {
+            // while the slider is dragged or the frames play, the inspector and histogram wait
             shownFrameSettled();
         }
         updateHeld();
@@ -1379,6 +1382,10 @@ final class MainFrame extends JFrame implements RenderController.Events {
         } else {
             status.progress.setIndeterminate(false);
             cancelAction.setEnabled(false);
+            if (a != null) {
+                status.progress.setValue(0);
+                status.progress.setString("");
+            }
             status.message.setText(a != null ? runStopped(a) : "Cancelled");
         }
     }
@@ -1440,8 +1447,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     }
 
     @Override
-    public String heldNote() {
-        return keptNote;
+    public String heldNote(RenderController.Request request) {
+        return request.replacesKept() ? "" : keptNote;
     }
 
     @Override
@@ -1969,7 +1976,11 @@ final class MainFrame extends JFrame implements RenderController.Events {
             bottomTabs.setSelectedComponent(inspector);
         }
         FrameStore.Key key = shownKey;
+        long asked = explanations.incrementAndGet();
         CompletableFuture.supplyAsync(() -> {
+            if (asked != explanations.get()) {
+                return null; // another pixel or frame was asked for since: not worth building a frame for
+            }
             raytracer.render.PreparedScene prepared = preparedFor(r, key);
             Scene scene = prepared.scene();
             PrimaryRays camera = new PrimaryRays(scene.camera(), scene.settings().width(), scene.settings().height());
@@ -1978,7 +1989,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
             Rgb value = fb != null && r.rendered(x, y) ? new Rgb(fb.get(x, y, 0), fb.get(x, y, 1), fb.get(x, y, 2)) : null;
             return new InspectorReport.Pixel(x, y, value, scene.settings(), trace);
         }, inspectorThread).thenAccept(p -> SwingUtilities.invokeLater(() -> {
-            if (shown == r && inspected != null && inspected.x == x && inspected.y == y) {
+            if (p != null && shown == r && inspected != null && inspected.x == x && inspected.y == y) {
                 inspector.show(p);
             }
         })).exceptionally(e -> {

@@ -106,11 +106,11 @@ final class RenderController {
         }
 
         /**
-         * What the window keeps in memory beyond the image shown, for a message that says a
-         * render does not fit ("; 12 rendered frames are kept, 140 MB"), or "" (read from the
-         * loader thread).
+         * What the window keeps in memory beyond the image shown and will keep through
+         * {@code request}, for a message that says a render does not fit (". The window keeps 12
+         * rendered frames (103 MB): ..."), or "" (read from the loader thread).
          */
-        default String heldNote() {
+        default String heldNote(Request request) {
             return "";
         }
     }
@@ -261,7 +261,7 @@ final class RenderController {
                     ? String.format(java.util.Locale.ROOT, "Keeping %d frames of %d × %d", keep, settings.width(), settings.height())
                     : String.format(java.util.Locale.ROOT, "A %d × %d render", settings.width(), settings.height());
             if (needed + RenderMemory.margin(estimate.max()) > estimate.available() + events.releasableBytes(request)) {
-                String message = estimate.message(what) + events.heldNote();
+                String message = estimate.message(what) + events.heldNote(request);
                 post(() -> events.sceneProblem(id, message));
                 return;
             }
@@ -281,7 +281,7 @@ final class RenderController {
                     : bytesFor(settings, null, request.coverage());
             estimate = RenderMemory.checkCollecting(needed);
             if (!estimate.fits()) {
-                String message = estimate.message(what) + events.heldNote();
+                String message = estimate.message(what) + events.heldNote(request);
                 post(() -> events.sceneProblem(id, message));
                 return;
             }
