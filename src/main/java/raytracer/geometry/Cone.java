@@ -83,6 +83,26 @@ public final class Cone implements Shape {
         return new Cone(t.point(base), baseRadius * s, t.point(cap), capRadius * s, open);
     }
 
+    /** The centre of the base end. */
+    public Vec3 base() {
+        return base;
+    }
+
+    /** The centre of the cap end. */
+    public Vec3 cap() {
+        return cap;
+    }
+
+    /** The radius at the base end (0: an apex there). */
+    public double baseRadius() {
+        return r0;
+    }
+
+    /** The radius at the cap end (0: an apex there). */
+    public double capRadius() {
+        return r1;
+    }
+
     public boolean isOpen() {
         return open;
     }

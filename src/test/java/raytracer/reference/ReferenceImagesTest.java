@@ -47,14 +47,7 @@ class ReferenceImagesTest {
         assumeTrue(Files.isRegularFile(file));
         Scene s = sized(file, 64);
         Framebuffer actual = Renderer.render(s, 2).framebuffer();
-        ReferenceTracer reference;
-        try {
-            reference = new ReferenceTracer(s);
-        } catch (IllegalArgumentException unknown) {
-            // Shapes it does not trace (boxes, cylinders, CSG, instances...) are checked by SceneImagesTest.
-            org.junit.jupiter.api.Assumptions.abort(file + ": the reference tracer does not trace " + unknown.getMessage());
-            return;
-        }
+        ReferenceTracer reference = new ReferenceTracer(s);
         double[] expected = reference.render(s.settings().width(), s.settings().height());
         Comparison c = Comparison.of(expected, actual);
         System.out.printf("%s: %d of %d pixels differ, %d by more than one step, at most %d%n", file, c.differ(),
