@@ -17,7 +17,8 @@ import raytracer.scene.Scene;
  * ({@code NAME-difference.png}: yellow one 8-bit step, red more), into {@code docs/images/scenes/};
  * and the table of differences into {@code target/test-scenes-report.md}. Run from the repository
  * root: {@code mvn -B -q test-compile dependency:build-classpath -Dmdep.outputFile=target/cp.txt},
- * then {@code java -cp target/classes:target/test-classes:$(cat target/cp.txt) raytracer.reference.TestScenesReport}.
+ * then {@code java -cp target/classes:target/test-classes:$(cat target/cp.txt) raytracer.reference.TestScenesReport},
+ * with an argument to render only the scenes whose path contains it ({@code ... TestScenesReport csg}).
  */
 final class TestScenesReport {
 
@@ -42,14 +43,7 @@ final class TestScenesReport {
             s = s.withSettings(s.settings().withSampling(1, 0, s.settings().maxSamples()));
             int w = s.settings().width(), h = s.settings().height();
             String name = (hard ? "hard-" : "") + file.getFileName().toString().replace(".scene", "");
-            ReferenceTracer reference;
-            try {
-                reference = new ReferenceTracer(s);
-            } catch (IllegalArgumentException unknown) {
-                System.out.printf(Locale.ROOT, "%s: skipped, the reference tracer does not trace %s%n", file,
-                        unknown.getMessage());
-                continue;
-            }
+            ReferenceTracer reference = new ReferenceTracer(s);
             Framebuffer actual = Renderer.render(s, Renderer.defaultThreads()).framebuffer();
             long t0 = System.nanoTime();
             double[] expected = reference.render(w, h);
