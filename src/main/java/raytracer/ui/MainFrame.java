@@ -89,6 +89,12 @@ final class MainFrame extends JFrame implements RenderController.Events {
     static final String DARK_THEME_KEY = "view.dark";
     /** Share of the heap the history of renders may hold. */
     static final double HISTORY_SHARE = 0.25;
+    /**
+     * The share of the side's height the editor takes until the user moves the divider: the tabs
+     * below it (Problems, Pixel Inspector, Histogram) get a fifth, enough for a few errors.
+     */
+    static final double EDITOR_SHARE = 0.8;
+
     /** The Problems list shows at most this many errors, then how many more there are. */
     static final int MAX_PROBLEMS_SHOWN = ProblemsPanel.MAX_SHOWN;
     static final String DEFAULT_SCENE_NAME = "showcase.scene";
@@ -2099,7 +2105,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (prefs.getBoolean("window.maximized", false)) {
             setExtendedState(MAXIMIZED_BOTH);
         }
-        double main = prefs.getDouble("split.main", 0.55), side = prefs.getDouble("split.side", 0.6);
+        double main = prefs.getDouble("split.main", 0.55), side = prefs.getDouble("split.side", EDITOR_SHARE);
         SwingUtilities.invokeLater(() -> {
             mainSplit.setDividerLocation(clamp(main));
             sideSplit.setDividerLocation(clamp(side));
@@ -2111,8 +2117,9 @@ final class MainFrame extends JFrame implements RenderController.Events {
     }
 
     private void about() {
-        JLabel text = new JLabel("<html><h2>" + APP_NAME + "</h2><p>A raytracer of the reference shading model:"
-                + "<br>directional lights, Phong highlights, shadows and mirror reflections.</p>"
+        JLabel text = new JLabel("<html><h2>" + APP_NAME + "</h2><p>A Whitted raytracer: spheres, planes, meshes, boxes,"
+                + "<br>cylinders, cones, discs, tori, CSG and instances; directional, point, spot"
+                + "<br>and area lights; shadows, Phong highlights, mirror reflections and glass.</p>"
                 + "<p><br>Java " + System.getProperty("java.version") + "</p></html>");
         JOptionPane.showMessageDialog(this, text, "About " + APP_NAME, JOptionPane.PLAIN_MESSAGE);
     }

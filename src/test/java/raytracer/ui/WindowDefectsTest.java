@@ -109,6 +109,16 @@ class WindowDefectsTest extends WindowTestSupport {
         assertThat(Files.getPosixFilePermissions(elsewhere)).isEqualTo(Files.getPosixFilePermissions(probe));
     }
 
+    /** Until the user moves it, the divider leaves the editor four fifths of the side: the empty Problems list a fifth. */
+    @Test
+    void theEmptyProblemsListTakesAFifthOfTheSide() throws Exception {
+        openAndRender(scene("small.scene", HEAD_ON));
+        java.awt.Component tabs = window.tabbedPane("bottomTabs").target();
+        double share = edt(() -> tabs.getHeight() / (double) tabs.getParent().getHeight());
+        // the divider's few pixels lie between the two
+        assertThat(share).isBetween(0.17, 0.21);
+    }
+
     @Test
     void problemsShowTheFilesNameAndTheFirstHundred() throws Exception {
         StringBuilder text = new StringBuilder();

@@ -129,7 +129,15 @@ class WindowRenderTest extends WindowTestSupport {
         }
         assertThat(r.activeTiles()).as("no tile is marked as in progress any more").isEmpty();
         assertThat(drawn).isGreaterThanOrEqualTo(3L * 32 * 32).isLessThan((long) fb.width() * fb.height());
-        assertThat(edt(() -> frame.status().message.getText())).startsWith("Cancelled at ");
+        String message = edt(() -> frame.status().message.getText());
+        assertThat(message).startsWith("Cancelled at ");
+        // the bar and the message say the same share: the whole percent of the tiles done, not rounded up
+        int pct = 100 * s.tilesDone() / s.tilesTotal();
+        assertThat(message).startsWith("Cancelled at " + pct + " % ").endsWith("(" + s.tilesDone() + " of "
+                + s.tilesTotal() + " tiles)");
+        assertThat(edt(() -> frame.status().progress.getString())).isEqualTo(pct + " %");
+        double bar = edt(() -> frame.status().progress.getPercentComplete());
+        assertThat(bar).isCloseTo(s.tilesDone() / (double) s.tilesTotal(), org.assertj.core.api.Assertions.within(0.001));
         assertThat(edt(() -> frame.view().image())).isSameAs(r.image);
     }
 
