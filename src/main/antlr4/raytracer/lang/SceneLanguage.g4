@@ -273,13 +273,14 @@ block
     : '{' ( {controlAllowed()}? control | field | {childAllowed()}? statement )* '}'
     ;
 
-// A field: a name and its values, written side by side; a flag (a field of no value) only where
-// the statement has that flag. The values end at the next field's name (fieldAhead). After
-// `material`, a word is the name of a material (or of a value that holds one). Only the first value
-// may be a block: a word followed by a block is the next field (`material { ... }`), told from one
-// more value at once, which a prediction would otherwise follow through the whole block.
+// A field: a name and its values, written side by side; a flag (a field of no value, `open` in a
+// cylinder) only where the statement has that flag, and then without a value. The values end at
+// the next field's name (fieldAhead). After `material`, a word is the name of a material (or of a
+// value that holds one). Only the first value may be a block: a word followed by a block is the
+// next field (`material { ... }`), told from one more value at once, which a prediction would
+// otherwise follow through the whole block.
 field
-    : key=(IDENT | FIELD_KEYWORD) ( {!(flagKey() && fieldAhead())}? value ( {!fieldAhead()}? more+=expr )*
+    : key=(IDENT | FIELD_KEYWORD) ( {!flagKey()}? value ( {!fieldAhead()}? more+=expr )*
                                   | {flagKey()}? )
     ;
 

@@ -106,7 +106,11 @@ public final class Fields {
         this.materials = materials;
         this.flags = flags;
         List<String> names = new ArrayList<>(allowed);
-        names.addAll(flags);
+        for (String flag : flags) {
+            if (!names.contains(flag)) {
+                names.add(flag); // a statement lists its flags among its fields, a test may not
+            }
+        }
         List<Written> written = new ArrayList<>();
         for (SceneLanguageParser.FieldContext v : block.field()) {
             Written current = new Written(v.key, new ArrayList<>());
@@ -169,21 +173,6 @@ public final class Fields {
                         + log.where(first.key(), key) + ")");
                 continue;
             }
-            if (flags.contains(name) && !vs.isEmpty()) {
-                Value from = null, to = null;
-                for (Value extra : vs) {
-                    if (extra != null) {
-                        from = from == null ? extra : from;
-                        to = extra;
-                    }
-                }
-                failed = true;
-                if (from == null) {
-                    log.at(key, name + " takes no value");
-                } else {
-                    log.at(from.start(), to.stop(), name + " takes no value");
-                }
-            }
             fields.put(name, new Field(name, key, vs));
         }
     }
@@ -213,7 +202,7 @@ public final class Fields {
     /**
      * Whether the block has the flag {@code name}, a field written without a value
      * ({@code cylinder { ... open }}); the statement must list it in {@link StatementKind#flags()}. A
-     * value after a flag is reported when the block is read ("open takes no value").
+     * value after a flag is a syntax error, reported when the file is parsed.
      */
     public boolean flag(String name) {
         if (!flags.contains(name)) {
@@ -477,6 +466,20 @@ public final class Fields {
         });
     }
 
+    /**
+     * The material field of an object, which may be left out: null when absent (the object then
+     * takes the material of the group it is in, or of the instance that places it, or the default
+     * {@link Material#DEFAULT} at the top level); null too when its value is bad (reported).
+     */
+    public Material optionalMaterial(String name) {
+        return has(name) ? material(name, Material.DEFAULT) : null;
+    }
+
+    /** Reports an error at a token of the source (the keyword of a nested statement). */
+    public void errorAt(Token at, String message) {
+        error(at, message);
+    }
+
     /** A material field: the name of a material defined earlier, or an inline block. */
     public Material material(String name, Material orElse) {
         return read(name, orElse, v -> {
@@ -536,6 +539,11 @@ public final class Fields {
 
     /** The one value of a field; null (reported if need be) when it has several or its value is bad. */
     private Value single(Field f) {
+        if (f.values().isEmpty()) {
+            failed = true;
+            log.at(f.key(), "expected a value after '" + f.name() + "'");
+            return null;
+        }
         if (f.values().size() != 1) {
             failed = true;
             String message = f.name() + " takes one value, found " + f.values().size();

@@ -18,6 +18,7 @@ import raytracer.input.InputException;
 import raytracer.input.Printable;
 import raytracer.scene.Frame;
 import raytracer.scene.Scene;
+import raytracer.geometry.TriangleMesh;
 import raytracer.scene.SceneObject;
 import raytracer.shading.Light;
 import raytracer.shading.Material;
@@ -37,7 +38,7 @@ import raytracer.shading.Material;
  *
  * <p>Nothing here names a statement: a new statement is a new {@link StatementKind}.
  */
-final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
+final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues, ObjectKind.Definitions {
 
     /** The most iterations of one loop. */
     static final long MAX_ITERATIONS = 10_000_000;
@@ -117,6 +118,10 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
     private final Map<String, Material> materials = new LinkedHashMap<>();
     private final Map<String, Token> materialNames = new HashMap<>();
     private final Map<String, Chain> materialChains = new HashMap<>();
+    /** Groups defined so far ({@link DefinitionKind}); a null value is a definition that had errors. */
+    private final Map<String, SceneObject> groups = new LinkedHashMap<>();
+    private final Map<String, Token> groupNames = new HashMap<>();
+    private final Map<String, Chain> groupChains = new HashMap<>();
     private final Map<StatementKind, List<String>> fieldLists = new java.util.IdentityHashMap<>();
     /** The kinds of the statements run so far, by their keyword's token. */
     private final Map<Token, StatementKind> kinds = new java.util.IdentityHashMap<>();
@@ -133,9 +138,12 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
     private Scope scope;
     /** The statement whose fields are being read, or null. */
     private StatementKind kind;
-    /** The group whose block is being run, and its objects; null at the top level. */
-    private ObjectKind owner;
+    /** The group whose block is being run, its objects and their keywords; null at the top level. */
+    private StatementKind owner;
     private List<SceneObject> children;
+    private List<Token> childKeywords;
+    /** The statements run in the block of {@link #owner}, those with errors included. */
+    private int nested;
     private int depth;
     private long steps;
     private long evaluations;
@@ -235,11 +243,18 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
         evaluated(item.getStart(), item.getStart());
         if (item instanceof SceneLanguageParser.ControlContext c) {
             control(c);
-        } else if (file.intact(item)) {
+            return;
+        }
+        if (owner != null) {
+            nested++;
+        }
+        if (file.intact(item)) {
             statement(item);
         } else if (materialName(item) != null) {
             // Its syntax error is reported; uses of the name should not add "unknown material".
             materials.putIfAbsent(materialName(item).getText(), null);
+        } else if (groupName(item) != null) {
+            groups.putIfAbsent(groupName(item).getText(), null); // nor "unknown object"
         }
     }
 
@@ -661,6 +676,12 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
         }
     }
 
+    /** The name of a group definition ({@link DefinitionKind}), or null for any other statement. */
+    static Token groupName(ParserRuleContext s) {
+        return s instanceof SceneLanguageParser.NamedStatementContext n && n.name != null
+                && StatementKinds.find(n.keyword.getText(), null) instanceof DefinitionKind ? n.name : null;
+    }
+
     /** The name of a material definition, or null for any other statement. */
     private static Token materialName(ParserRuleContext s) {
         return s instanceof SceneLanguageParser.DefinitionContext d && d.name != null
@@ -678,6 +699,7 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
                 SceneObject o = object(object, st);
                 if (o != null) {
                     children.add(o);
+                    childKeywords.add(st.keyword);
                 }
             } else if (k != null) {
                 log.at(s.getStart(), "'" + st.keyword.getText() + "' cannot be written inside " + owner.displayName()
@@ -699,10 +721,13 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
         } else if (k instanceof ObjectKind object) {
             SceneObject o = object(object, st);
             if (o != null) {
-                objects.add(o);
+                // At the top level, what has no material of its own takes the default.
+                objects.add(o.inheriting(Material.DEFAULT));
             }
+        } else if (k instanceof DefinitionKind definition) {
+            defineGroup(definition, st);
         }
-        if (k != null && st.block != null && !(k instanceof ObjectKind)) {
+        if (k != null && st.block != null && !(k instanceof ObjectKind) && !(k instanceof DefinitionKind)) {
             noChildren(k.displayName(), st.block);
         }
     }
@@ -748,14 +773,34 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
     /** Builds an object statement, at the top level or nested in a group. */
     private SceneObject object(ObjectKind k, Statement st) {
         Fields f = fields(k, st);
+        SceneObject o = k.build(f, context(k, st));
+        if (o != null) {
+            // A mesh holds its triangles; a group's children were counted as they were made, and
+            // an instance shares its definition's.
+            made(o.shape() instanceof TriangleMesh m ? Math.max(1, m.triangleCount()) : 1, st.keyword);
+        }
+        return o;
+    }
+
+    /**
+     * What a statement is built in: its nested objects (its block run here, in a scope of its
+     * own, for a statement that takes them), its name, and the groups defined so far.
+     */
+    private ObjectKind.Context context(StatementKind k, Statement st) {
         List<SceneObject> kids = new ArrayList<>();
+        List<Token> keywords = new ArrayList<>();
+        int written = 0;
         if (k.acceptsChildren()) {
-            ObjectKind outerOwner = owner;
+            StatementKind outerOwner = owner;
             List<SceneObject> outerChildren = children;
+            List<Token> outerKeywords = childKeywords;
+            int outerNested = nested;
             Scope outerScope = scope;
             StatementKind outerKind = kind;
             owner = k;
             children = kids;
+            childKeywords = keywords;
+            nested = 0;
             scope = scope.child();
             kind = null;
             try {
@@ -765,20 +810,63 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues {
                     }
                 }
             } finally {
+                written = nested;
                 owner = outerOwner;
                 children = outerChildren;
+                childKeywords = outerKeywords;
+                nested = outerNested;
                 scope = outerScope;
                 kind = outerKind;
             }
-        } else {
+        } else if (st.block != null) {
             noChildren(k.displayName(), st.block);
         }
-        SceneObject o = k.build(f, new ObjectKind.Context(file.files, kids));
-        if (o != null) {
-            // a group's own cost; its children were counted as they were made
-            made(k.acceptsChildren() ? 1 : Math.max(1, o.shape().primitiveCount()), st.keyword);
+        return new ObjectKind.Context(file.files, kids, keywords, st.name, this, written);
+    }
+
+    /** {@code define NAME { ... }}: the group is kept under its name. */
+    private void defineGroup(DefinitionKind k, Statement st) {
+        SceneObject group = k.build(fields(k, st), context(k, st));
+        if (st.name == null) {
+            log.at(st.keyword, "missing " + k.keyword() + " name: write " + k.keyword() + " NAME { objects }");
+            return;
         }
-        return o;
+        String name = st.name.getText();
+        Token first = groupNames.get(name);
+        if (first != null) {
+            Chain firstChain = groupChains.get(name);
+            String how = "";
+            if (firstChain != log.chain() && !firstChain.isEmpty()) {
+                how = ", " + firstChain.toList().get(0).describe();
+            } else if (first == st.name) {
+                how = ", by an earlier run of this code";
+            }
+            log.at(st.name, "duplicate " + k.keyword() + " '" + name + "' (the first is at " + log.where(first, st.name)
+                    + how + ")");
+            return;
+        }
+        groupNames.put(name, st.name);
+        groupChains.put(name, log.chain());
+        groups.put(name, group);
+    }
+
+    @Override
+    public SceneObject find(Token name) {
+        String n = name.getText();
+        if (groups.containsKey(n)) {
+            return groups.get(n); // null when its definition had errors: already reported
+        }
+        Token later = top.groupDefinition(n);
+        if (later == null) {
+            later = file.groupDefinition(n);
+        }
+        if (later != null) {
+            log.at(name, "unknown object '" + n + "': it is defined later, at " + log.where(later, name)
+                    + "; an object must be defined before it is placed");
+        } else {
+            log.at(name, "unknown object '" + n + "'" + Suggestions.suggestion(n, groups.keySet()));
+        }
+        return null;
     }
 
     /** Reports each statement nested in the block of a statement that takes none. */

@@ -34,8 +34,9 @@ final class SourceFile {
     private final Set<ParseTree> broken;
     /** The first definition in the file of each name: lets, loop variables, macros and their parameters. */
     private final Map<String, Token> names = new HashMap<>();
-    /** The first definition in the file of each material. */
+    /** The first definition in the file of each material, and of each group ({@code define}). */
     private final Map<String, Token> materials = new HashMap<>();
+    private final Map<String, Token> groups = new HashMap<>();
     /** The folder of {@link #key} among the scene's files, or null for the scene file's folder. */
     private final Path folder;
 
@@ -131,6 +132,8 @@ final class SourceFile {
         } else if (t instanceof SceneLanguageParser.DefinitionContext d && d.name != null
                 && StatementKinds.find(d.keyword.getText(), null) instanceof MaterialKind) {
             materials.putIfAbsent(d.name.getText(), d.name);
+        } else if (t instanceof ParserRuleContext c && SceneBuilder.groupName(c) != null) {
+            groups.putIfAbsent(SceneBuilder.groupName(c).getText(), SceneBuilder.groupName(c));
         }
     }
 
@@ -142,6 +145,11 @@ final class SourceFile {
     /** The first let, loop variable or macro of that name in the file, or null. */
     Token nameDefinition(String name) {
         return names.get(name);
+    }
+
+    /** The first definition of the group ({@code define NAME}) in the file, or null. */
+    Token groupDefinition(String name) {
+        return groups.get(name);
     }
 
     /** The first definition of the material in the file, or null. */

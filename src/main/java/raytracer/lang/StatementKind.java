@@ -17,7 +17,9 @@ import java.util.List;
  *   <li>{@link MaterialKind}: a material, defined by name ({@code material chrome { ... }}) or
  *       written inline in an object;</li>
  *   <li>{@link SettingKind}: a setting of the scene, at most once per scene ({@code image},
- *       {@code camera}, {@code ambient}).</li>
+ *       {@code camera}, {@code ambient});</li>
+ *   <li>{@link DefinitionKind}: a group of objects defined by name and rendering nothing
+ *       ({@code define pawn { ... }}), placed by instances ({@code object pawn { ... }}).</li>
  * </ul>
  *
  * <p>How to write a kind: give its {@link #keyword()} and {@link #fields()}, override the
@@ -62,9 +64,10 @@ public interface StatementKind {
     List<String> fields();
 
     /**
-     * The fields of its block that take no value, flags ({@code cylinder { ... open }}), read with
-     * {@link Fields#flag(String)}; counted as field names for the spelling suggestions and the
-     * highlighting. A value after a flag is an error at the value ("open takes no value").
+     * The fields of its block that take no value, flags ({@code cylinder { ... open }}): present
+     * or absent, read with {@link Fields#flag(String)}. Each is also one of {@link #fields()} (the
+     * registry checks it), so that it counts for the spelling suggestions and the highlighting. A
+     * value after a flag is a syntax error at the value ("expected a field name or '}'").
      */
     default List<String> flags() {
         return List.of();

@@ -175,7 +175,24 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
 
     @Override
     protected void reportNoViableAlternative(Parser parser, NoViableAltException e) {
+        if (afterFlag(parser)) {
+            reportValueAfterFlag(parser, e.getOffendingToken(), e);
+            return;
+        }
         report(parser, e.getOffendingToken(), e.getExpectedTokens(), e);
+    }
+
+    /** Whether the parser has just read the name of a field that is a flag of its statement. */
+    private static boolean afterFlag(Parser parser) {
+        return parser.getContext() instanceof SceneLanguageParser.FieldContext f
+                && parser.getInputStream().LT(-1) == f.key && ((SceneLanguageParser) parser).flagKey();
+    }
+
+    /** A value after a flag, which takes none: the block goes on with a field or ends there. */
+    private void reportValueAfterFlag(Parser parser, Token found, RecognitionException e) {
+        if (!(ignoreEndOfFile && found.getType() == Token.EOF)) {
+            parser.notifyErrorListeners(found, "expected a field name or '}' but found " + describe(found), e);
+        }
     }
 
     @Override
@@ -201,6 +218,10 @@ final class SyntaxErrorStrategy extends DefaultErrorStrategy {
 
     @Override
     protected void reportFailedPredicate(Parser parser, FailedPredicateException e) {
+        if ("!flagKey()".equals(e.getPredicate())) {
+            reportValueAfterFlag(parser, e.getOffendingToken(), e);
+            return;
+        }
         // A value or a field where the rules of the block (a flag, the next field) do not allow one.
         report(parser, e.getOffendingToken(), e.getExpectedTokens(), e);
     }

@@ -125,7 +125,11 @@ public final class SceneTokenMaker extends TokenMakerBase {
                     i++;
                 }
                 String word = new String(a, start, i - start);
-                addToken(a, start, i - 1, wordType(word, previousWord), start + shift);
+                int type = wordType(word, previousWord);
+                if (type != Token.FUNCTION && FUNCTIONS.contains(word) && callFollows(a, i, end)) {
+                    type = Token.FUNCTION; // min(a, b), where min is also a field (box { min ... })
+                }
+                addToken(a, start, i - 1, type, start + shift);
                 previousWord = word;
                 continue;
             } else if ("{}()<>,".indexOf(c) >= 0) {
@@ -170,13 +174,21 @@ public final class SceneTokenMaker extends TokenMakerBase {
         if (KINDS.contains(word)) {
             return Token.RESERVED_WORD_2;
         }
+        if (FIELDS.contains(word)) {
+            return Token.DATA_TYPE; // a field spelt like a function (min) is a function only when called
+        }
         if (FUNCTIONS.contains(word)) {
             return Token.FUNCTION;
         }
-        if (FIELDS.contains(word)) {
-            return Token.DATA_TYPE;
-        }
         return Token.IDENTIFIER;
+    }
+
+    /** Whether the next character after blanks from {@code i} is '(': a word before it is called. */
+    private static boolean callFollows(char[] a, int i, int end) {
+        while (i < end && (a[i] == ' ' || a[i] == '\t')) {
+            i++;
+        }
+        return i < end && a[i] == '(';
     }
 
     private static boolean isDigit(char c) {

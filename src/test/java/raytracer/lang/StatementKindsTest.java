@@ -84,8 +84,9 @@ class StatementKindsTest {
     @Test
     void theVocabularyIsTheRegistrys() {
         assertEquals(StatementKinds.keywords(), LanguageWords.statementKeywords());
-        assertEquals(List.of("image", "camera", "render", "animation", "ambient", "background", "light", "material", "sphere",
-                "plane", "triangle", "mesh"), LanguageWords.statementKeywords());
+        assertEquals(List.of("image", "camera", "render", "animation", "ambient", "background", "light", "material",
+                "sphere", "plane", "triangle", "mesh", "box", "cylinder", "cone", "disc", "torus", "union",
+                "intersection", "difference", "define", "object"), LanguageWords.statementKeywords());
         assertEquals(List.of("directional", "point", "spot", "area"), LanguageWords.subKinds());
         assertEquals(List.of("auto", "off", "on", "schlick", "exact", "flat", "smooth"), LanguageWords.valueWords());
         assertEquals(List.of("rgb", "sin", "cos", "tan", "asin", "acos", "atan", "sqrt", "exp", "log", "abs", "floor",

@@ -17,7 +17,8 @@ import raytracer.scene.Scene;
  * ({@code NAME-difference.png}: yellow one 8-bit step, red more), into {@code docs/images/scenes/};
  * and the table of differences into {@code target/test-scenes-report.md}. Run from the repository
  * root: {@code mvn -B -q test-compile dependency:build-classpath -Dmdep.outputFile=target/cp.txt},
- * then {@code java -cp target/classes:target/test-classes:$(cat target/cp.txt) raytracer.reference.TestScenesReport}.
+ * then {@code java -cp target/classes:target/test-classes:$(cat target/cp.txt) raytracer.reference.TestScenesReport},
+ * with an argument to render only the scenes whose path contains it ({@code ... TestScenesReport csg}).
  */
 final class TestScenesReport {
 
@@ -42,9 +43,10 @@ final class TestScenesReport {
             s = s.withSettings(s.settings().withSampling(1, 0, s.settings().maxSamples()));
             int w = s.settings().width(), h = s.settings().height();
             String name = (hard ? "hard-" : "") + file.getFileName().toString().replace(".scene", "");
+            ReferenceTracer reference = new ReferenceTracer(s);
             Framebuffer actual = Renderer.render(s, Renderer.defaultThreads()).framebuffer();
             long t0 = System.nanoTime();
-            double[] expected = new ReferenceTracer(s).render(w, h);
+            double[] expected = reference.render(w, h);
             long t1 = System.nanoTime();
             Comparison c = Comparison.of(expected, actual);
             ImageIO.write(Comparison.image(expected, w, h), "png", OUT.resolve(name + "-expected.png").toFile());

@@ -121,8 +121,14 @@ class SceneTokenMakerTest {
             assertThat(SceneTokenMaker.wordType(word)).as(word).isEqualTo(Token.RESERVED_WORD);
         }
         for (String word : raytracer.lang.LanguageWords.functionWords()) {
-            assertThat(SceneTokenMaker.wordType(word)).as(word).isEqualTo(Token.FUNCTION);
+            assertThat(tokens(word + "(1)", Token.NULL).get(0)).as(word).isEqualTo(new Tok(word, Token.FUNCTION));
         }
+        // min and max are also fields of box: a field in the block, a function where called
+        assertThat(tokens("box { min <0, 0, 0>  max <1, max(1, 2), 1> }", Token.NULL))
+                .extracting(Tok::text, Tok::type)
+                .containsSubsequence(org.assertj.core.groups.Tuple.tuple("min", Token.DATA_TYPE),
+                        org.assertj.core.groups.Tuple.tuple("max", Token.DATA_TYPE),
+                        org.assertj.core.groups.Tuple.tuple("max", Token.FUNCTION));
         for (String word : raytracer.lang.LanguageWords.constants()) {
             assertThat(SceneTokenMaker.wordType(word)).as(word).isEqualTo(Token.VARIABLE);
         }
