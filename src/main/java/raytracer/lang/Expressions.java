@@ -286,8 +286,25 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
                 : e instanceof SceneLanguageParser.ComponentExprContext c ? c.operand : null;
     }
 
+    /** How deep evaluation has gone down the left side of chains, by recursion. */
+    private int chainDepth;
+
+    /** The most levels of a chain evaluated by recursion; a longer one is evaluated by a loop. */
+    private static final int CHAIN_RECURSION = 64;
+
     /** The value of a chain of additions, multiplications and components, from its innermost left operand up. */
     private Value chain(SceneLanguageParser.ExprContext top) {
+        if (chainDepth < CHAIN_RECURSION) {
+            // the common case, a short chain: its left operand by recursion, without a list
+            chainDepth++;
+            Value left;
+            try {
+                left = eval(left(top));
+            } finally {
+                chainDepth--;
+            }
+            return apply(top, left);
+        }
         java.util.ArrayDeque<SceneLanguageParser.ExprContext> nodes = new java.util.ArrayDeque<>();
         nodes.push(top);
         SceneLanguageParser.ExprContext bottom = left(top);
@@ -298,12 +315,16 @@ final class Expressions extends SceneLanguageBaseVisitor<Value> {
         }
         Value v = eval(bottom);
         while (!nodes.isEmpty()) {
-            SceneLanguageParser.ExprContext n = nodes.pop();
-            v = n instanceof SceneLanguageParser.AddExprContext a ? add(a, v)
-                    : n instanceof SceneLanguageParser.MultiplyExprContext m ? multiply(m, v)
-                    : component((SceneLanguageParser.ComponentExprContext) n, v);
+            v = apply(nodes.pop(), v);
         }
         return v;
+    }
+
+    /** The value of node {@code n} of a chain whose left operand is {@code left}. */
+    private Value apply(SceneLanguageParser.ExprContext n, Value left) {
+        return n instanceof SceneLanguageParser.AddExprContext a ? add(a, left)
+                : n instanceof SceneLanguageParser.MultiplyExprContext m ? multiply(m, left)
+                : component((SceneLanguageParser.ComponentExprContext) n, left);
     }
 
     private Value add(SceneLanguageParser.AddExprContext ctx, Value a) {

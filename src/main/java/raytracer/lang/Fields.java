@@ -105,10 +105,13 @@ public final class Fields {
         this.log = log;
         this.materials = materials;
         this.flags = flags;
-        List<String> names = new ArrayList<>(allowed);
-        for (String flag : flags) {
-            if (!names.contains(flag)) {
-                names.add(flag); // a statement lists its flags among its fields, a test may not
+        List<String> names = allowed;
+        if (!allowed.containsAll(flags)) { // a statement lists its flags among its fields, a test may not
+            names = new ArrayList<>(allowed);
+            for (String flag : flags) {
+                if (!names.contains(flag)) {
+                    names.add(flag);
+                }
             }
         }
         List<Written> written = new ArrayList<>();

@@ -87,6 +87,9 @@ public interface ObjectKind extends StatementKind {
      * identity when they are absent; null (reported) when a field is bad.
      */
     static Transform transform(Fields f) {
+        if (!f.has("scale") && !f.has("rotate") && !f.has("translate")) {
+            return Transform.IDENTITY; // what Transform.of gives for them, without its products
+        }
         Vec3 scale = f.scale("scale");
         Vec3 rotate = f.vector("rotate", Vec3.ZERO, false);
         Vec3 translate = f.vector("translate", Vec3.ZERO, false);
