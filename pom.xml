@@ -180,6 +180,10 @@
           <release>17</release>
           <compilerArgs>
             <arg>-Xlint:all,-processing,-serial</arg>
+            <!-- String concatenation compiled to StringBuilder calls rather than invokedynamic:
+                 the first indy concatenations of a fresh JVM spin method handles for 0.05 to 0.1 s
+                 (docs/performance.md, "Cold start"). -->
+            <arg>-XDstringConcat=inline</arg>
           </compilerArgs>
         </configuration>
       </plugin>

@@ -2,10 +2,13 @@ package raytracer.lang;
 
 import java.nio.file.Path;
 import java.util.List;
+import org.antlr.v4.runtime.BailErrorStrategy;
 import org.antlr.v4.runtime.CharStream;
 import org.antlr.v4.runtime.CharStreams;
 import org.antlr.v4.runtime.CommonTokenStream;
 import org.antlr.v4.runtime.Token;
+import org.antlr.v4.runtime.atn.PredictionMode;
+import org.antlr.v4.runtime.misc.ParseCancellationException;
 import raytracer.input.InputException;
 import raytracer.input.InputFiles;
 import raytracer.scene.Frame;
@@ -194,10 +197,34 @@ public final class SceneParser {
         }
         SceneLanguageParser parser = new SceneLanguageParser(tokens);
         parser.removeErrorListeners();
-        parser.addErrorListener(listener);
-        parser.setErrorHandler(strategy);
-        SceneLanguageParser.SceneContext tree = parser.scene();
+        SceneLanguageParser.SceneContext tree = log.isEmpty() ? parseFast(parser) : null;
+        if (tree == null) {
+            // The file has an error (or needs full-context prediction): parsed again from its first
+            // token the way every file used to be, so that the messages are the same.
+            tokens.seek(0);
+            parser.reset();
+            parser.getInterpreter().setPredictionMode(PredictionMode.LL);
+            parser.addErrorListener(listener);
+            parser.setErrorHandler(strategy);
+            tree = parser.scene();
+        }
         return new SceneBuilder(log, files, frame).build(tree);
+    }
+
+    /**
+     * The first stage of ANTLR's two-stage parse: SLL prediction (no full-context lookahead), no
+     * error recovery. A file without syntax errors gets the parse tree LL would give (ANTLR
+     * guarantees it for SLL); null at the first error, which the caller then parses again with LL
+     * prediction and the messages' recovery.
+     */
+    private static SceneLanguageParser.SceneContext parseFast(SceneLanguageParser parser) {
+        parser.getInterpreter().setPredictionMode(PredictionMode.SLL);
+        parser.setErrorHandler(new BailErrorStrategy());
+        try {
+            return parser.scene();
+        } catch (ParseCancellationException e) {
+            return null;
+        }
     }
 
     /**
