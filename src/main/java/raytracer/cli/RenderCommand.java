@@ -152,6 +152,7 @@ public final class RenderCommand implements Callable<Integer> {
         int workers = threads.resolve(err);
 
         long t0 = System.nanoTime();
+        prepareWriter(format, imageOptions);
         Warmup warmup = Warmup.start();
         Scene parsed;
         try {
@@ -242,6 +243,17 @@ public final class RenderCommand implements Callable<Integer> {
                     + " --cutoff off renders the model exactly%n", stats.unsettled());
         }
         return Main.OK;
+    }
+
+    /**
+     * Loads the image writer of {@code format} on a thread of its own while the scene is read
+     * ({@link ImageFiles#prepare}): in a fresh JVM, ImageIO's and AWT's classes take longer to
+     * load and initialise than the encoding of an 800 x 800 PNG.
+     */
+    private static void prepareWriter(ImageFormat format, OutputOptions options) {
+        Thread t = new Thread(() -> ImageFiles.prepare(format, options), "image-writer-setup");
+        t.setDaemon(true);
+        t.start();
     }
 
     /** The options shared with the cluster command, from this command's. */

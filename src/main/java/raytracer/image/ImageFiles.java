@@ -96,6 +96,34 @@ public final class ImageFiles {
     }
 
     /**
+     * Loads and initialises what writing {@code format} with {@code options} needs (ImageIO's
+     * registry of writers, the writer, AWT's colour models and rasters) by encoding an 8 x 8 image
+     * into memory, and discards it. For a command that knows its output from the start: called
+     * on a thread of its own while the scene is read, it takes the classes' loading and
+     * initialisation off the path to the written file. Writes no file; safe to call from any thread.
+     */
+    public static void prepare(ImageFormat format, OutputOptions options) {
+        if (format == ImageFormat.PFM || options.problemWith(format) != null) {
+            return;
+        }
+        try {
+            RowsImage image = new RowsImage(PixelRows.of(new Framebuffer(8, 8)), options.bitsFor(format),
+                    options.gamma(), false, options.alpha(), options.background());
+            java.awt.image.RenderedImage converted = format.streamsRows() ? image
+                    : format == ImageFormat.TGA ? image.toStandardBufferedImage() : image.toBufferedImage();
+            ImageWriter writer = writerFor(format);
+            try (ImageOutputStream stream = new MemoryCacheImageOutputStream(OutputStream.nullOutputStream())) {
+                writer.setOutput(stream);
+                writer.write(null, new IIOImage(converted, null, null), param(writer, format, options));
+            } finally {
+                writer.dispose();
+            }
+        } catch (IOException | RuntimeException e) {
+            // Only a head start: the real write reports any problem.
+        }
+    }
+
+    /**
      * Bytes a writer of {@code format} allocates beyond the pixels it is given: the whole
      * converted raster for a writer that reads it at once, a few rows for the others.
      */
@@ -146,6 +174,25 @@ public final class ImageFiles {
         return first;
     }
 
+    /** The writer's parameters for {@code format}: compression level and kind. */
+    private static ImageWriteParam param(ImageWriter writer, ImageFormat format, OutputOptions options) {
+        ImageWriteParam param = writer.getDefaultWriteParam();
+        if (format == ImageFormat.PNG && param.canWriteCompressed()) {
+            // Deflate at a low level: about twice as fast as the default, files a few percent
+            // larger; PNG is lossless whatever the level.
+            param.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
+            param.setCompressionQuality(PNG_COMPRESSION_QUALITY);
+        } else if (format == ImageFormat.JPEG) {
+            param.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
+            param.setCompressionQuality((float) options.qualityOrDefault());
+        } else if (format == ImageFormat.TIFF && param.canWriteCompressed()) {
+            // lossless and read by every TIFF reader
+            param.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
+            param.setCompressionType("LZW");
+        }
+        return param;
+    }
+
     private static void encode(java.awt.image.RenderedImage image, Path file, ImageFormat format, OutputOptions options)
             throws IOException {
         ImageWriter writer = writerFor(format);
@@ -157,21 +204,7 @@ public final class ImageFiles {
         OutputStream out = seeks ? null : new BufferedOutputStream(Files.newOutputStream(file, StandardOpenOption.WRITE), 1 << 16);
         try (ImageOutputStream stream = seeks ? new FileImageOutputStream(file.toFile()) : new MemoryCacheImageOutputStream(out)) {
             writer.setOutput(stream);
-            ImageWriteParam param = writer.getDefaultWriteParam();
-            if (format == ImageFormat.PNG && param.canWriteCompressed()) {
-                // Deflate at a low level: about twice as fast as the default, files a few percent
-                // larger; PNG is lossless whatever the level.
-                param.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
-                param.setCompressionQuality(PNG_COMPRESSION_QUALITY);
-            } else if (format == ImageFormat.JPEG) {
-                param.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
-                param.setCompressionQuality((float) options.qualityOrDefault());
-            } else if (format == ImageFormat.TIFF && param.canWriteCompressed()) {
-                // lossless and read by every TIFF reader
-                param.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
-                param.setCompressionType("LZW");
-            }
-            writer.write(null, new IIOImage(image, null, null), param);
+            writer.write(null, new IIOImage(image, null, null), param(writer, format, options));
             stream.flush();
             if (out != null) {
                 out.flush();

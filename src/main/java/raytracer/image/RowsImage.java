@@ -87,6 +87,10 @@ final class RowsImage implements RenderedImage {
             rgb = new double[3 * w];
             alpha = new double[w];
         }
+        if (bits == 8 && gamma == OutputOptions.Gamma.LINEAR && !writeAlpha) {
+            fillLinear8(raster, r);
+            return;
+        }
         int[] ints = bits == 32 ? null : new int[bands * r.width];
         float[] floats = bits == 32 ? new float[bands * r.width] : null;
         for (int y = r.y; y < r.y + r.height; y++) {
@@ -117,6 +121,21 @@ final class RowsImage implements RenderedImage {
             } else {
                 raster.setPixels(r.x, y, r.width, 1, ints);
             }
+        }
+    }
+
+    /**
+     * {@link #fill} for the model's own output, 8-bit linear RGB: the bytes of each row handed to
+     * the raster at once (its data elements, one byte a sample) rather than sample by sample.
+     */
+    private void fillLinear8(WritableRaster raster, Rectangle r) {
+        byte[] bytes = new byte[3 * r.width];
+        for (int y = r.y; y < r.y + r.height; y++) {
+            rows.read(y, rgb, null);
+            for (int i = 0, k = 3 * r.x; i < bytes.length; i++, k++) {
+                bytes[i] = (byte) Framebuffer.toByte(rgb[k]);
+            }
+            raster.setDataElements(r.x, y, r.width, 1, bytes);
         }
     }
 

@@ -136,6 +136,23 @@ public final class Framebuffer {
     }
 
     /**
+     * Copies the linear values of pixels {@code x .. x + n} of row {@code y} into
+     * {@code out[at .. at + 3 n)}, as {@link #get} reads them one by one (from the base, or black,
+     * outside the part).
+     */
+    public void getRow(int x, int y, int n, double[] out, int at) {
+        if (y >= y0 && y - y0 < h && x >= x0 && x + n - x0 <= w) {
+            System.arraycopy(rgb, 3 * ((y - y0) * w + x - x0), out, at, 3 * n);
+            return;
+        }
+        for (int i = 0; i < n; i++) {
+            out[at + 3 * i] = get(x + i, y, 0);
+            out[at + 3 * i + 1] = get(x + i, y, 1);
+            out[at + 3 * i + 2] = get(x + i, y, 2);
+        }
+    }
+
+    /**
      * The coverage of pixel (x, y): the share of its camera samples whose primary ray met
      * something. 1 inside the part when coverage is not kept; outside it, the base's (0 without one).
      */
@@ -154,7 +171,11 @@ public final class Framebuffer {
         if (v >= 1) {
             return 255;
         }
-        return (int) Math.round(255 * v);
+        // Math.round(x) for 0 < x < 255 without its bit manipulation: x + 0.5 is exact, or rounds
+        // without crossing an integer, for x >= 0.5; below that (0.49999999999999994 + 0.5 rounds
+        // to 1) the answer is 0.
+        double x = 255 * v;
+        return x < 0.5 ? 0 : (int) (x + 0.5);
     }
 
     /** Pixel (x, y) as packed 8-bit {@code 0xRRGGBB}. */

@@ -47,13 +47,10 @@ public interface PixelRows {
             @Override
             public void read(int y, double[] rgb, double[] alpha) {
                 int iy = region.y0() + y;
-                for (int x = 0; x < region.width(); x++) {
-                    int ix = region.x0() + x;
-                    rgb[3 * x] = fb.get(ix, iy, 0);
-                    rgb[3 * x + 1] = fb.get(ix, iy, 1);
-                    rgb[3 * x + 2] = fb.get(ix, iy, 2);
-                    if (alpha != null) {
-                        alpha[x] = fb.coverage(ix, iy);
+                fb.getRow(region.x0(), iy, region.width(), rgb, 0);
+                if (alpha != null) {
+                    for (int x = 0; x < region.width(); x++) {
+                        alpha[x] = fb.coverage(region.x0() + x, iy);
                     }
                 }
             }

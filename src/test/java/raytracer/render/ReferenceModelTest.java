@@ -182,4 +182,36 @@ class ReferenceModelTest {
         assertEquals(0, Framebuffer.toByte(0.49 / 255));
         assertEquals(255, Framebuffer.toByte(7));
     }
+
+    @Test
+    void quantisationRoundsHalfUpAtEveryStepToTheLastBit() {
+        // round(255 v) of the double 255 v, half up, worked out in exact decimal arithmetic, at the
+        // 64 doubles around every half step (k + 0.5) / 255, and at the 32 around the v whose 255 v
+        // is nearest the largest double below one half (0.49999999999999994, whose sum with 0.5
+        // rounds to 1).
+        int checked = 0;
+        for (int k = 0; k <= 255; k++) {
+            double v = (k + 0.5) / 255;
+            for (int i = 0; i < 32; i++) {
+                v = Math.nextDown(v);
+            }
+            for (int i = 0; i < 64; i++, v = Math.nextUp(v)) {
+                double x = 255 * v;
+                int expected = v <= 0 ? 0 : v >= 1 ? 255
+                        : new java.math.BigDecimal(x).setScale(0, java.math.RoundingMode.HALF_UP).intValueExact();
+                assertEquals(expected, Framebuffer.toByte(v), "v = " + v + ", 255 v = " + x);
+                checked++;
+            }
+        }
+        double v = Math.nextDown(0.5) / 255;
+        for (int i = 0; i < 16; i++) {
+            v = Math.nextDown(v);
+        }
+        for (int i = 0; i < 32; i++, v = Math.nextUp(v)) {
+            double x = 255 * v;
+            int expected = new java.math.BigDecimal(x).setScale(0, java.math.RoundingMode.HALF_UP).intValueExact();
+            assertEquals(expected, Framebuffer.toByte(v), "v = " + v + ", 255 v = " + x);
+        }
+        assertEquals(256 * 64, checked);
+    }
 }
