@@ -42,9 +42,17 @@ final class TestScenesReport {
             s = s.withSettings(s.settings().withSampling(1, 0, s.settings().maxSamples()));
             int w = s.settings().width(), h = s.settings().height();
             String name = (hard ? "hard-" : "") + file.getFileName().toString().replace(".scene", "");
+            ReferenceTracer reference;
+            try {
+                reference = new ReferenceTracer(s);
+            } catch (IllegalArgumentException unknown) {
+                System.out.printf(Locale.ROOT, "%s: skipped, the reference tracer does not trace %s%n", file,
+                        unknown.getMessage());
+                continue;
+            }
             Framebuffer actual = Renderer.render(s, Renderer.defaultThreads()).framebuffer();
             long t0 = System.nanoTime();
-            double[] expected = new ReferenceTracer(s).render(w, h);
+            double[] expected = reference.render(w, h);
             long t1 = System.nanoTime();
             Comparison c = Comparison.of(expected, actual);
             ImageIO.write(Comparison.image(expected, w, h), "png", OUT.resolve(name + "-expected.png").toFile());
