@@ -11,6 +11,7 @@ import raytracer.geometry.Intersector;
 import raytracer.geometry.LeafHit;
 import raytracer.geometry.Ray;
 import raytracer.geometry.Shape;
+import raytracer.geometry.Sphere;
 import raytracer.geometry.ShapeList;
 import raytracer.geometry.SurfacePoint;
 import raytracer.geometry.TriangleMesh;
@@ -103,6 +104,13 @@ public final class Bvh implements Intersector, Composite {
      * the mesh itself passes to {@link Watertight#intersect}, so hits are the same bit for bit.
      */
     private final double[] entryVertices;
+    /**
+     * The kind of each entry, in leaf order, which the leaf loop switches on: {@link #TRIANGLE} (its
+     * vertices in {@link #entryVertices}), {@link #SPHERE} (its centre, radius and squared radius
+     * there instead: {@link Sphere#data}), {@link #COMPOSITE} or {@link #OTHER} (through its shape).
+     */
+    private final byte[] entryKind;
+    static final byte OTHER = 0, TRIANGLE = 1, SPHERE = 2, COMPOSITE = 3;
     /** Meshes by shape index (null for other shapes), for a direct call in the leaf loop. */
     private final TriangleMesh[] meshes;
     /** Composites by shape index (null for other shapes): their hits name a leaf. */
@@ -206,6 +214,7 @@ public final class Bvh implements Intersector, Composite {
         this.entryShape = new int[n];
         this.entryPrimitive = new int[n];
         this.entryVertices = new double[9 * n];
+        this.entryKind = new byte[n];
         int chunks = (n + FILL_CHUNK - 1) / FILL_CHUNK;
         java.util.stream.IntStream range = java.util.stream.IntStream.range(0, chunks);
         (chunks > 1 ? range.parallel() : range).forEach(c -> {
@@ -230,6 +239,12 @@ public final class Bvh implements Intersector, Composite {
         entryPrimitive[i] = p;
         if (meshes[s] != null) {
             meshes[s].vertices(p, entryVertices, 9 * i);
+            entryKind[i] = TRIANGLE;
+        } else if (composites[s] != null) {
+            entryKind[i] = COMPOSITE;
+        } else if (shapes[s] instanceof Sphere sphere) {
+            sphere.data(entryVertices, 9 * i);
+            entryKind[i] = SPHERE;
         }
     }
 
@@ -796,9 +811,13 @@ public final class Bvh implements Intersector, Composite {
                     for (int i = l; i < l + c; i++) {
                         int s = entryShape[i], p = entryPrimitive[i];
                         Composite k = null;
-                        double t = meshes[s] != null ? triangle(ray, lim, i)
-                                : (k = composites[s]) == null ? shapes[s].intersect(ray, lim, p)
-                                : k.intersect(ray, lim, where);
+                        double t;
+                        switch (entryKind[i]) {
+                            case TRIANGLE -> t = triangle(ray, lim, i);
+                            case SPHERE -> t = sphere(ray, lim, i);
+                            case COMPOSITE -> t = (k = composites[s]).intersect(ray, lim, where);
+                            default -> t = shapes[s].intersect(ray, lim, p);
+                        }
                         // A composite is one entry, so a tie within one shape compares primitives of a mesh only.
                         if (t < best || (t == best && bestShape >= 0 && (s < bestShape || (s == bestShape && p < bestPrim)))) {
                             best = t;
@@ -842,13 +861,33 @@ public final class Bvh implements Intersector, Composite {
 
     @Override
     public boolean occluded(Ray ray, double tMax) {
+        return occluder(ray, tMax, NOT_OCCLUDED) != NOT_OCCLUDED;
+    }
+
+    /** What {@link #occluder} returns when nothing lies on the ray before {@code tMax}. */
+    public static final int NOT_OCCLUDED = -1;
+    /** What {@link #occluder} returns when an unbounded shape (beside the tree) is what it met. */
+    public static final int UNBOUNDED_OCCLUDER = -2;
+
+    /**
+     * An occluder of the ray before {@code tMax}: the entry (a primitive of the tree) met first by
+     * an any-hit walk, {@link #UNBOUNDED_OCCLUDER}, or {@link #NOT_OCCLUDED}. {@code hint}, when it
+     * is an entry, is tested before anything else: a shadow ray usually meets what the last shadow
+     * ray towards the same light met (the "last occluder" of Embree and pbrt). The answer is
+     * {@link #occluded}'s whatever the hint: an entry that the ray meets lies in boxes that the ray
+     * enters (the box test is conservative), which the walk would have reached.
+     */
+    public int occluder(Ray ray, double tMax, int hint) {
+        if (hint >= 0 && hint < entryShape.length && entryHit(ray, tMax, hint)) {
+            return hint;
+        }
         for (int s : unbounded) {
             if (composites[s] != null ? composites[s].occluded(ray, tMax) : shapes[s].intersect(ray, tMax, 0) < tMax) {
-                return true;
+                return UNBOUNDED_OCCLUDER;
             }
         }
         if (nodeCount == 0) {
-            return false;
+            return NOT_OCCLUDED;
         }
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
         boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
@@ -856,7 +895,7 @@ public final class Bvh implements Intersector, Composite {
         float[] nd = nodes;
         // As in closestHit, the root is the first node popped; nodes are pushed only when entered.
         if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) == Double.POSITIVE_INFINITY) {
-            return false;
+            return NOT_OCCLUDED;
         }
         stack[0] = 0;
         int sp = 1;
@@ -867,12 +906,8 @@ public final class Bvh implements Intersector, Composite {
                 int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
                 if (c > 0) {
                     for (int i = l; i < l + c; i++) {
-                        int s = entryShape[i];
-                        Composite k = null;
-                        if (meshes[s] != null ? triangle(ray, tMax, i) < tMax
-                                : (k = composites[s]) == null ? shapes[s].intersect(ray, tMax, entryPrimitive[i]) < tMax
-                                : k.occluded(ray, tMax)) {
-                            return true;
+                        if (i != hint && entryHit(ray, tMax, i)) {
+                            return i;
                         }
                     }
                     break;
@@ -891,7 +926,24 @@ public final class Bvh implements Intersector, Composite {
                 }
             }
         }
-        return false;
+        return NOT_OCCLUDED;
+    }
+
+    /** Whether the primitive of entry {@code i} lies on the ray before {@code tMax}. */
+    private boolean entryHit(Ray ray, double tMax, int i) {
+        return switch (entryKind[i]) {
+            case TRIANGLE -> triangle(ray, tMax, i) < tMax;
+            case SPHERE -> sphere(ray, tMax, i) < tMax;
+            case COMPOSITE -> composites[entryShape[i]].occluded(ray, tMax);
+            default -> shapes[entryShape[i]].intersect(ray, tMax, entryPrimitive[i]) < tMax;
+        };
+    }
+
+    /** The sphere of entry {@code i}, tested on the hierarchy's copy of its numbers: {@link Sphere#intersect}. */
+    private double sphere(Ray ray, double tMax, int i) {
+        double[] v = entryVertices;
+        int o = 9 * i;
+        return Sphere.intersect(ray, tMax, v[o], v[o + 1], v[o + 2], v[o + 3], v[o + 4]);
     }
 
     // ---------------------------------------------------------------- figures
@@ -918,7 +970,7 @@ public final class Bvh implements Intersector, Composite {
 
     /** Bytes held by the hierarchy's arrays (nodes and entries; not the shapes). */
     public long memoryBytes() {
-        return 4L * nodes.length + 4L * entryShape.length
+        return 4L * nodes.length + 4L * entryShape.length + entryKind.length
                 + 4L * entryPrimitive.length + 8L * entryVertices.length;
     }
 
