@@ -95,6 +95,11 @@ final class MainFrame extends JFrame implements RenderController.Events {
     static final String DEFAULT_SCENE_RESOURCE = "/raytracer/ui/showcase.scene";
     /** Interval of the progressive display's updates (20 per second). */
     private static final int FRAME_MILLIS = 50;
+    /**
+     * Interval of the updates until a render's first tile is shown: its first tile is on screen
+     * within a few milliseconds of being done rather than up to a whole frame later.
+     */
+    private static final int FIRST_FRAME_MILLIS = 5;
     private static final int STATUS_MILLIS = 100;
 
     private final Options options;
@@ -1556,6 +1561,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
         cancelAction.setEnabled(true);
         status.progress.setIndeterminate(false);
         status.progress.setValue(0);
+        frameTimer.setInitialDelay(FIRST_FRAME_MILLIS);
+        frameTimer.setDelay(FIRST_FRAME_MILLIS);
         frameTimer.start();
         frame();
     }
@@ -1651,8 +1658,12 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (r == null) {
             return;
         }
+        boolean anyDone = r.tilesDone() > 0;
         for (Tile t : r.drainChanged()) {
             view.paintImageArea(t.x(), t.y(), t.width(), t.height());
+        }
+        if (anyDone && frameTimer.getDelay() != FRAME_MILLIS) {
+            frameTimer.setDelay(FRAME_MILLIS); // the first finished tile is drawn: back to 20 updates a second
         }
         long now = System.nanoTime();
         if (r.finished() || now - lastStatusNanos < STATUS_MILLIS * 1_000_000L) {
