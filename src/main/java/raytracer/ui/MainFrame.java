@@ -100,6 +100,16 @@ final class MainFrame extends JFrame implements RenderController.Events {
      * within a few milliseconds of being done rather than up to a whole frame later.
      */
     private static final int FIRST_FRAME_MILLIS = 5;
+    /**
+     * {@code -Draytracer.timing=true}: the window prints on standard error how long each render
+     * took from the request (Render, opening a file) to its first tile on screen
+     * (docs/performance.md measures it so).
+     */
+    private static final boolean TIMING = Boolean.getBoolean("raytracer.timing");
+    /** When the latest render was asked for, and whether its first tile has been drawn. */
+    private long requestNanos;
+    private boolean firstTileDrawn = true;
+    private Rendering timed;
     private static final int STATUS_MILLIS = 100;
 
     private final Options options;
@@ -884,6 +894,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
         BufferedImage previous = shown != null && shown.finished() && (region == null || kept != null) ? shown.image : null;
         FrameStore.Key key = currentKey();
         boolean replaces = !frames.isEmpty() && !frames.matches(key);
+        requestNanos = System.nanoTime();
+        firstTileDrawn = false;
         latestRequest = controller.submit(new RenderController.Request(editor.text(), errorFileName, base, settings,
                 previous, region, kept, selected(alphaAction), viewTransform, f, 1, replaces));
         requestFiles.put(latestRequest, errorFileName);
@@ -1561,6 +1573,7 @@ final class MainFrame extends JFrame implements RenderController.Events {
         cancelAction.setEnabled(true);
         status.progress.setIndeterminate(false);
         status.progress.setValue(0);
+        timed = firstTileDrawn ? null : r;
         frameTimer.setInitialDelay(FIRST_FRAME_MILLIS);
         frameTimer.setDelay(FIRST_FRAME_MILLIS);
         frameTimer.start();
@@ -1664,6 +1677,13 @@ final class MainFrame extends JFrame implements RenderController.Events {
         }
         if (anyDone && frameTimer.getDelay() != FRAME_MILLIS) {
             frameTimer.setDelay(FRAME_MILLIS); // the first finished tile is drawn: back to 20 updates a second
+        }
+        if (anyDone && !firstTileDrawn && r == timed) {
+            firstTileDrawn = true;
+            if (TIMING) {
+                System.err.printf(Locale.ROOT, "first tile on screen %.3f s after the request%n",
+                        (System.nanoTime() - requestNanos) / 1e9);
+            }
         }
         long now = System.nanoTime();
         if (r.finished() || now - lastStatusNanos < STATUS_MILLIS * 1_000_000L) {
