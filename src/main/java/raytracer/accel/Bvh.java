@@ -861,33 +861,13 @@ public final class Bvh implements Intersector, Composite {
 
     @Override
     public boolean occluded(Ray ray, double tMax) {
-        return occluder(ray, tMax, NOT_OCCLUDED) != NOT_OCCLUDED;
-    }
-
-    /** What {@link #occluder} returns when nothing lies on the ray before {@code tMax}. */
-    public static final int NOT_OCCLUDED = -1;
-    /** What {@link #occluder} returns when an unbounded shape (beside the tree) is what it met. */
-    public static final int UNBOUNDED_OCCLUDER = -2;
-
-    /**
-     * An occluder of the ray before {@code tMax}: the entry (a primitive of the tree) met first by
-     * an any-hit walk, {@link #UNBOUNDED_OCCLUDER}, or {@link #NOT_OCCLUDED}. {@code hint}, when it
-     * is an entry, is tested before anything else: a shadow ray usually meets what the last shadow
-     * ray towards the same light met (the "last occluder" of Embree and pbrt). The answer is
-     * {@link #occluded}'s whatever the hint: an entry that the ray meets lies in boxes that the ray
-     * enters (the box test is conservative), which the walk would have reached.
-     */
-    public int occluder(Ray ray, double tMax, int hint) {
-        if (hint >= 0 && hint < entryShape.length && entryHit(ray, tMax, hint)) {
-            return hint;
-        }
         for (int s : unbounded) {
             if (composites[s] != null ? composites[s].occluded(ray, tMax) : shapes[s].intersect(ray, tMax, 0) < tMax) {
-                return UNBOUNDED_OCCLUDER;
+                return true;
             }
         }
         if (nodeCount == 0) {
-            return NOT_OCCLUDED;
+            return false;
         }
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
         boolean px = ix >= 0, py = iy >= 0, pz = iz >= 0;
@@ -895,7 +875,7 @@ public final class Bvh implements Intersector, Composite {
         float[] nd = nodes;
         // As in closestHit, the root is the first node popped; nodes are pushed only when entered.
         if (enter(0, ox, oy, oz, ix, iy, iz, px, py, pz, tMax) == Double.POSITIVE_INFINITY) {
-            return NOT_OCCLUDED;
+            return false;
         }
         stack[0] = 0;
         int sp = 1;
@@ -906,8 +886,8 @@ public final class Bvh implements Intersector, Composite {
                 int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
                 if (c > 0) {
                     for (int i = l; i < l + c; i++) {
-                        if (i != hint && entryHit(ray, tMax, i)) {
-                            return i;
+                        if (entryHit(ray, tMax, i)) {
+                            return true;
                         }
                     }
                     break;
@@ -926,7 +906,7 @@ public final class Bvh implements Intersector, Composite {
                 }
             }
         }
-        return NOT_OCCLUDED;
+        return false;
     }
 
     /** Whether the primitive of entry {@code i} lies on the ray before {@code tMax}. */

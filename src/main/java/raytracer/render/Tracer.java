@@ -1,6 +1,5 @@
 package raytracer.render;
 
-import raytracer.accel.Bvh;
 import raytracer.geometry.Hit;
 import raytracer.geometry.Ray;
 import raytracer.geometry.RayOffset;
@@ -85,10 +84,6 @@ public final class Tracer {
     private final PreparedScene s;
     /** Per light with a fixed direction, a ray from the world's origin along it, whose direction terms shadow rays copy. */
     private final Ray[] toLight;
-    /** The scene's hierarchy, when it is one: shadow rays then ask it for an occluder, trying the last one first. */
-    private final Bvh bvh;
-    /** Per light, the entry of the hierarchy that last stopped one of its shadow rays (or none). */
-    private final int[] lastOccluder;
     /** Per shape, {@code kt C} of its material: what a shadow ray crossing it keeps. */
     private final double[] passR, passG, passB;
     private final LightSample light = new LightSample();
@@ -117,9 +112,6 @@ public final class Tracer {
     public Tracer(PreparedScene scene) {
         this.s = scene;
         this.toLight = new Ray[scene.lights.length];
-        this.bvh = scene.world instanceof Bvh b ? b : null;
-        this.lastOccluder = new int[scene.lights.length];
-        java.util.Arrays.fill(lastOccluder, Bvh.NOT_OCCLUDED);
         for (int j = 0; j < toLight.length; j++) {
             Light l = scene.lights[j];
             if (l.fixedDirection() && l.samples() == 1 && l.illuminate(0, 0, 0, 0, 0, light)) {
@@ -458,7 +450,7 @@ public final class Tracer {
                             : new Ray(origin[0], origin[1], origin[2], ljx, ljy, ljz);
                     double ir = light.r, ig = light.g, ib = light.b;
                     if (!s.transparentShadows) {
-                        if (occluded(j, shadow, light.distance)) {
+                        if (s.world.occluded(shadow, light.distance)) {
                             key = mix(key, shadowKey(j, smp));
                             if (rec != null) {
                                 rec.light(j, smp, light, ShadingTrace.Visibility.SHADOWED, nl);
@@ -606,22 +598,6 @@ public final class Tracer {
                     m.transparent() ? new Rgb(scatter.refractR, scatter.refractG, scatter.refractB) : null,
                     m.transparent() ? scatter.eta : 0);
         }
-    }
-
-    /**
-     * Whether a shadow ray towards light {@code j} meets anything before {@code distance}: the
-     * intersector's {@code occluded}, asked of a hierarchy with the entry that last stopped a
-     * shadow ray of this light tried first (the same answer, found sooner in a shadow).
-     */
-    private boolean occluded(int j, Ray shadow, double distance) {
-        if (bvh == null) {
-            return s.world.occluded(shadow, distance);
-        }
-        int o = bvh.occluder(shadow, distance, lastOccluder[j]);
-        if (o >= 0) {
-            lastOccluder[j] = o;
-        }
-        return o != Bvh.NOT_OCCLUDED;
     }
 
     /**

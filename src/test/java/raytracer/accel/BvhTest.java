@@ -101,7 +101,7 @@ class BvhTest {
     private static void assertSameAnswers(List<Shape> shapes, SplittableRandom r, int rays, double extent) {
         ShapeList list = new ShapeList(shapes);
         Bvh bvh = Bvh.build(shapes);
-        int hits = 0, last = Bvh.NOT_OCCLUDED;
+        int hits = 0;
         for (int i = 0; i < rays; i++) {
             Vec3 origin = randomPoint(r, extent);
             // Half the rays aim at a point near the middle of the scene, the others go anywhere.
@@ -113,18 +113,6 @@ class BvhTest {
             Hit actual = bvh.closestHit(ray, tMax);
             assertEquals(expected, actual, ray::toString); // record equality: t bit for bit, shape, primitive
             assertEquals(list.occluded(ray, tMax), bvh.occluded(ray, tMax), ray::toString);
-            // The occluder tried first, right or wrong (the last one found, any entry, none),
-            // changes nothing of the answer.
-            int hint = switch (i % 3) {
-                case 0 -> last;
-                case 1 -> r.nextInt(Math.max(1, bvh.entryCount()));
-                default -> Bvh.NOT_OCCLUDED;
-            };
-            int found = bvh.occluder(ray, tMax, hint);
-            assertEquals(list.occluded(ray, tMax), found != Bvh.NOT_OCCLUDED, ray::toString);
-            if (found >= 0) {
-                last = found;
-            }
             if (expected != null) {
                 hits++;
             }
