@@ -11,7 +11,6 @@ import raytracer.geometry.Intersector;
 import raytracer.geometry.LeafHit;
 import raytracer.geometry.Ray;
 import raytracer.geometry.Shape;
-import raytracer.geometry.Sphere;
 import raytracer.geometry.ShapeList;
 import raytracer.geometry.SurfacePoint;
 import raytracer.geometry.TriangleMesh;
@@ -104,13 +103,6 @@ public final class Bvh implements Intersector, Composite {
      * the mesh itself passes to {@link Watertight#intersect}, so hits are the same bit for bit.
      */
     private final double[] entryVertices;
-    /**
-     * The kind of each entry, in leaf order, which the leaf loop switches on: {@link #TRIANGLE} (its
-     * vertices in {@link #entryVertices}), {@link #SPHERE} (its centre, radius and squared radius
-     * there instead: {@link Sphere#data}), {@link #COMPOSITE} or {@link #OTHER} (through its shape).
-     */
-    private final byte[] entryKind;
-    static final byte OTHER = 0, TRIANGLE = 1, SPHERE = 2, COMPOSITE = 3;
     /** Meshes by shape index (null for other shapes), for a direct call in the leaf loop. */
     private final TriangleMesh[] meshes;
     /** Composites by shape index (null for other shapes): their hits name a leaf. */
@@ -214,7 +206,6 @@ public final class Bvh implements Intersector, Composite {
         this.entryShape = new int[n];
         this.entryPrimitive = new int[n];
         this.entryVertices = new double[9 * n];
-        this.entryKind = new byte[n];
         int chunks = (n + FILL_CHUNK - 1) / FILL_CHUNK;
         java.util.stream.IntStream range = java.util.stream.IntStream.range(0, chunks);
         (chunks > 1 ? range.parallel() : range).forEach(c -> {
@@ -239,12 +230,6 @@ public final class Bvh implements Intersector, Composite {
         entryPrimitive[i] = p;
         if (meshes[s] != null) {
             meshes[s].vertices(p, entryVertices, 9 * i);
-            entryKind[i] = TRIANGLE;
-        } else if (composites[s] != null) {
-            entryKind[i] = COMPOSITE;
-        } else if (shapes[s] instanceof Sphere sphere) {
-            sphere.data(entryVertices, 9 * i);
-            entryKind[i] = SPHERE;
         }
     }
 
@@ -811,13 +796,9 @@ public final class Bvh implements Intersector, Composite {
                     for (int i = l; i < l + c; i++) {
                         int s = entryShape[i], p = entryPrimitive[i];
                         Composite k = null;
-                        double t;
-                        switch (entryKind[i]) {
-                            case TRIANGLE -> t = triangle(ray, lim, i);
-                            case SPHERE -> t = sphere(ray, lim, i);
-                            case COMPOSITE -> t = (k = composites[s]).intersect(ray, lim, where);
-                            default -> t = shapes[s].intersect(ray, lim, p);
-                        }
+                        double t = meshes[s] != null ? triangle(ray, lim, i)
+                                : (k = composites[s]) == null ? shapes[s].intersect(ray, lim, p)
+                                : k.intersect(ray, lim, where);
                         // A composite is one entry, so a tie within one shape compares primitives of a mesh only.
                         if (t < best || (t == best && bestShape >= 0 && (s < bestShape || (s == bestShape && p < bestPrim)))) {
                             best = t;
@@ -886,7 +867,11 @@ public final class Bvh implements Intersector, Composite {
                 int l = Float.floatToRawIntBits(nd[NODE * node + 6]);
                 if (c > 0) {
                     for (int i = l; i < l + c; i++) {
-                        if (entryHit(ray, tMax, i)) {
+                        int s = entryShape[i];
+                        Composite k = null;
+                        if (meshes[s] != null ? triangle(ray, tMax, i) < tMax
+                                : (k = composites[s]) == null ? shapes[s].intersect(ray, tMax, entryPrimitive[i]) < tMax
+                                : k.occluded(ray, tMax)) {
                             return true;
                         }
                     }
@@ -907,23 +892,6 @@ public final class Bvh implements Intersector, Composite {
             }
         }
         return false;
-    }
-
-    /** Whether the primitive of entry {@code i} lies on the ray before {@code tMax}. */
-    private boolean entryHit(Ray ray, double tMax, int i) {
-        return switch (entryKind[i]) {
-            case TRIANGLE -> triangle(ray, tMax, i) < tMax;
-            case SPHERE -> sphere(ray, tMax, i) < tMax;
-            case COMPOSITE -> composites[entryShape[i]].occluded(ray, tMax);
-            default -> shapes[entryShape[i]].intersect(ray, tMax, entryPrimitive[i]) < tMax;
-        };
-    }
-
-    /** The sphere of entry {@code i}, tested on the hierarchy's copy of its numbers: {@link Sphere#intersect}. */
-    private double sphere(Ray ray, double tMax, int i) {
-        double[] v = entryVertices;
-        int o = 9 * i;
-        return Sphere.intersect(ray, tMax, v[o], v[o + 1], v[o + 2], v[o + 3], v[o + 4]);
     }
 
     // ---------------------------------------------------------------- figures
@@ -950,7 +918,7 @@ public final class Bvh implements Intersector, Composite {
 
     /** Bytes held by the hierarchy's arrays (nodes and entries; not the shapes). */
     public long memoryBytes() {
-        return 4L * nodes.length + 4L * entryShape.length + entryKind.length
+        return 4L * nodes.length + 4L * entryShape.length
                 + 4L * entryPrimitive.length + 8L * entryVertices.length;
     }
 

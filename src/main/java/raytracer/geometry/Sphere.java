@@ -63,28 +63,6 @@ public final class Sphere implements Shape {
 
     @Override
     public double intersect(Ray ray, double tMax, int primitive) {
-        return intersect(ray, tMax, cx, cy, cz, radius, r2);
-    }
-
-    /**
-     * The data {@link #intersect(Ray, double, double, double, double, double, double)} reads, into
-     * {@code out[at .. at + 5)}: the centre's coordinates, the radius and its square. For a
-     * structure that keeps many spheres in one array (the hierarchy's leaves).
-     */
-    public void data(double[] out, int at) {
-        out[at] = cx;
-        out[at + 1] = cy;
-        out[at + 2] = cz;
-        out[at + 3] = radius;
-        out[at + 4] = r2;
-    }
-
-    /**
-     * {@link #intersect(Ray, double, int)} of the sphere of centre {@code (cx, cy, cz)}, radius
-     * {@code radius} and {@code r2 = radius * radius}: the one computation, for a sphere held as
-     * numbers ({@link #data}).
-     */
-    public static double intersect(Ray ray, double tMax, double cx, double cy, double cz, double radius, double r2) {
         double fx = ray.ox - cx, fy = ray.oy - cy, fz = ray.oz - cz;
         double b = fx * ray.dx + fy * ray.dy + fz * ray.dz; // f.d, half the textbook b
         double lx = fx - b * ray.dx, ly = fy - b * ray.dy, lz = fz - b * ray.dz;
