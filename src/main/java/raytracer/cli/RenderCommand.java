@@ -24,6 +24,7 @@ import raytracer.image.ImageFormat;
 import raytracer.image.OutputOptions;
 import raytracer.input.Printable;
 import raytracer.lang.ErrorReport;
+import raytracer.lang.SceneError;
 import raytracer.lang.SceneException;
 import raytracer.lang.SceneParser;
 import raytracer.lang.SceneSource;
@@ -158,6 +159,7 @@ public final class RenderCommand implements Callable<Integer> {
         try {
             SceneParser.Parsed read = SceneParser.parseFile(scene);
             parsed = read.scene();
+            printWarnings(read.warnings(), read.warnings().size(), err);
             String clash = outputClash(read.files());
             if (clash != null) {
                 warmup.stop();
@@ -503,11 +505,22 @@ public final class RenderCommand implements Callable<Integer> {
     private void printErrors(SceneException e, PrintWriter err) {
         try {
             ErrorReport.write(e, err);
+            ErrorReport.writeWarnings(e.warnings(), e.warnings().size(), err);
         } catch (IOException impossible) {
             throw new UncheckedIOException(impossible); // a PrintWriter does not throw
         }
         long n = e.count();
         err.println(n + (n == 1 ? " error" : " errors") + " in " + Printable.escape(scene.toString()));
+        err.flush();
+    }
+
+    /** The report of a scene's warnings (bounded as the errors are), written line by line. */
+    static void printWarnings(List<SceneError> warnings, long count, PrintWriter err) {
+        try {
+            ErrorReport.writeWarnings(warnings, count, err);
+        } catch (IOException impossible) {
+            throw new UncheckedIOException(impossible); // a PrintWriter does not throw
+        }
         err.flush();
     }
 

@@ -39,7 +39,7 @@ public final class Printable {
         while (i < text.length()) {
             int cp = text.codePointAt(i);
             if (isUnsafe(cp)) {
-                sb.append(cp < 0x100 ? String.format("\\x%02x", cp) : String.format("\\u%04x", cp));
+                appendEscape(sb, cp);
             } else {
                 sb.appendCodePoint(cp);
             }
@@ -47,6 +47,24 @@ public final class Printable {
         }
         return sb.toString();
     }
+
+    /**
+     * Appends the escape of code point {@code cp}: {@code \x1b} below U+0100, {@code \u202e} up
+     * to U+FFFF, as many hex digits as it takes beyond ({@code \u1f600}) (written by hand: this is on the path of every error of a
+     * file of binary data, where a formatter costs more than the rest of the error).
+     */
+    public static void appendEscape(StringBuilder sb, int cp) {
+        if (cp < 0x100) {
+            sb.append("\\x").append(HEX[cp >> 4]).append(HEX[cp & 0xf]);
+        } else if (cp <= 0xffff) {
+            sb.append("\\u").append(HEX[cp >> 12]).append(HEX[(cp >> 8) & 0xf]).append(HEX[(cp >> 4) & 0xf])
+                    .append(HEX[cp & 0xf]);
+        } else {
+            sb.append("\\u").append(Integer.toHexString(cp));
+        }
+    }
+
+    private static final char[] HEX = "0123456789abcdef".toCharArray();
 
     /**
      * {@code text} cut to at most {@code max} code points of it followed by "..." when it is

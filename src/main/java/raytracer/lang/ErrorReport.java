@@ -19,15 +19,26 @@ import java.util.List;
  * </pre>
  * The errors of one line are listed together and the line is quoted once, with a caret line that
  * marks each of them; a long line is cut to the part around the first of them
- * ({@link SourceExcerpt}). At most {@link #MAX_SHOWN} errors are listed, then a line says how
- * many more there are. Each error's message is at most {@link SceneError#MAX_MESSAGE} code
- * points and a quoted line at most {@link SourceExcerpt#WIDTH}, so that the whole report stays
- * under about 100 KB (plus the file names) whatever the file: see docs/reliability.md. Stateless.
+ * ({@link SourceExcerpt}). An error inside an included file or a macro call is followed by the
+ * chain that led there ({@link SceneError#chainLines(int)}); the errors of one line are listed
+ * together only when they were reached the same way. At most {@link #MAX_SHOWN} errors are
+ * listed, then a line says how many more there are. Each error's message and each line of a
+ * chain is at most {@link SceneError#MAX_MESSAGE} code points, a quoted line at most
+ * {@link SourceExcerpt#WIDTH}, and the chains at most {@link #MAX_CHAIN_LINES} lines (then two
+ * per error), so that the whole report stays under about 110 KB (plus the file names) whatever
+ * the file: see docs/reliability.md. Stateless.
  */
 public final class ErrorReport {
 
     /** The most errors listed. */
     public static final int MAX_SHOWN = 100;
+
+    /**
+     * The most lines of chains ({@code in macro ... called from ...}) in the report, up to
+     * {@link SceneError#MAX_CHAIN_SHOWN} per error; once they are used up, an error shows the
+     * innermost step of its chain and how many more there are.
+     */
+    public static final int MAX_CHAIN_LINES = 120;
 
     private ErrorReport() {
     }
@@ -42,7 +53,20 @@ public final class ErrorReport {
      * all, every line ended by {@code '\n'}.
      */
     public static void write(List<SceneError> errors, long count, Appendable out) throws IOException {
+        write(errors, count, "error", out);
+    }
+
+    /**
+     * Writes the warnings {@code warnings} (in file order), of which there are {@code count} in
+     * all, as the errors are written: at most {@link #MAX_SHOWN}, then how many more there are.
+     */
+    public static void writeWarnings(List<SceneError> warnings, long count, Appendable out) throws IOException {
+        write(warnings, count, "warning", out);
+    }
+
+    private static void write(List<SceneError> errors, long count, String noun, Appendable out) throws IOException {
         int shown = Math.min(errors.size(), MAX_SHOWN);
+        int chainLines = MAX_CHAIN_LINES;
         int i = 0;
         while (i < shown) {
             SceneError first = errors.get(i);
@@ -60,11 +84,16 @@ public final class ErrorReport {
                 SourceExcerpt excerpt = SourceExcerpt.of(first.sourceLine(), first.column(), marks);
                 out.append(excerpt.text()).append('\n').append(excerpt.carets()).append('\n');
             }
+            List<String> chain = first.chainLines(Math.min(SceneError.MAX_CHAIN_SHOWN, chainLines));
+            for (String line : chain) {
+                out.append(line).append('\n');
+            }
+            chainLines -= chain.size();
             i = j;
         }
         if (count > shown) {
             long more = count - shown;
-            out.append("... and ").append(Long.toString(more)).append(more == 1 ? " more error" : " more errors")
+            out.append("... and ").append(Long.toString(more)).append(" more ").append(noun).append(more == 1 ? "" : "s")
                     .append(" not listed\n");
         }
     }
@@ -83,7 +112,9 @@ public final class ErrorReport {
         return sb.toString();
     }
 
+    /** Whether two errors are listed under one quote of their line: the same line of one file, reached the same way. */
     private static boolean sameLine(SceneError a, SceneError b) {
-        return a.sourceLine() != null && b.sourceLine() != null && a.line() == b.line() && a.file().equals(b.file());
+        return a.sourceLine() != null && b.sourceLine() != null && a.line() == b.line() && a.file().equals(b.file())
+                && a.chain().equals(b.chain());
     }
 }

@@ -10,6 +10,7 @@ import java.util.function.DoublePredicate;
 import java.util.function.Function;
 import java.util.function.Supplier;
 import java.util.stream.Collectors;
+import org.antlr.v4.runtime.ParserRuleContext;
 import org.antlr.v4.runtime.Token;
 import raytracer.geometry.GeometryRange;
 import raytracer.math.Rgb;
@@ -60,10 +61,34 @@ public final class Fields {
     private final Token keyword;
     private final ErrorLog log;
     private final MaterialSource materials;
+    /** The fields of no value of the statement. */
+    private final List<String> flags;
     private final Map<String, Field> fields = new LinkedHashMap<>();
     /** Fields suggested for misspelt ones: if absent, they are not reported again as missing. */
     private final Set<String> suggested = new HashSet<>();
     private boolean failed;
+
+    /** Evaluates the values of fields, in the scope of the block. */
+    interface FieldValues {
+        /** The value written at {@code value}, or null (reported). */
+        Value value(SceneLanguageParser.ValueContext value);
+
+        /** The value of the expression {@code e} (a field's value after its first), or null (reported). */
+        Value expr(SceneLanguageParser.ExprContext e);
+
+        /** The value of a name after {@code material}: a variable's value, or the name of a material. */
+        Value name(Token name);
+
+        /** Whether a word is the name of a value (a variable or a material) where the block is. */
+        boolean isValueName(String word);
+
+        /** The value of {@code operand} with the sign {@code sign} before it, written from {@code sign}: {@code -2}. */
+        Value signed(Token sign, SceneLanguageParser.ExprContext operand);
+    }
+
+    /** A field as written: its name and the values that follow it. */
+    private record Written(Token key, List<Value> values) {
+    }
 
     /**
      * The fields of a block.
@@ -71,39 +96,73 @@ public final class Fields {
      * @param statement the statement's name, for messages ("sphere")
      * @param keyword   where a missing field is reported
      * @param allowed   the field names this statement accepts, in the order messages list them
+     * @param flags     the fields of no value this statement accepts ({@code open})
      */
     Fields(String statement, Token keyword, SceneLanguageParser.BlockContext block, List<String> allowed,
-           ValueBuilder values, MaterialSource materials, ErrorLog log) {
+           List<String> flags, FieldValues values, MaterialSource materials, ErrorLog log) {
         this.statement = statement;
         this.keyword = keyword;
         this.log = log;
         this.materials = materials;
-        for (SceneLanguageParser.FieldContext f : block.field()) {
-            Token key;
-            List<Value> vs = new ArrayList<>();
-            if (f instanceof SceneLanguageParser.NameFieldContext n) {
-                key = n.key;
-                vs.add(new Value.NameValue(n.name.getText(), n.name));
-            } else if (f instanceof SceneLanguageParser.FlagFieldContext flag) {
-                key = flag.key; // a flag has no value
-            } else {
-                SceneLanguageParser.ValueFieldContext v = (SceneLanguageParser.ValueFieldContext) f;
-                key = v.key;
-                if (allowed.contains(key.getText())) {
-                    for (SceneLanguageParser.ValueContext value : v.value()) {
-                        vs.add(values.visit(value));
+        this.flags = flags;
+        List<String> names = new ArrayList<>(allowed);
+        for (String flag : flags) {
+            if (!names.contains(flag)) {
+                names.add(flag); // a statement lists its flags among its fields, a test may not
+            }
+        }
+        List<Written> written = new ArrayList<>();
+        for (SceneLanguageParser.FieldContext v : block.field()) {
+            Written current = new Written(v.key, new ArrayList<>());
+            written.add(current);
+            List<ParserRuleContext> list = new ArrayList<>(1 + v.more.size());
+            if (v.value() != null) {
+                list.add(v.value());
+            }
+            list.addAll(v.more);
+            for (int i = 0; i < list.size(); i++) {
+                SceneLanguageParser.ExprContext e = list.get(i) instanceof SceneLanguageParser.ExprValueContext x
+                        ? x.expr() : list.get(i) instanceof SceneLanguageParser.ExprContext x ? x : null;
+                // Values are written side by side: a word among them that names no value is the
+                // next field's name (a misspelt one, as `radiu` in `radius 1 radiu 2`).
+                if (i > 0 && e instanceof SceneLanguageParser.NameExprContext name
+                        && !values.isValueName(name.name.getText())) {
+                    current = new Written(name.name, new ArrayList<>());
+                    written.add(current);
+                    continue;
+                }
+                if (i > 0 && e instanceof SceneLanguageParser.AddExprContext add
+                        && add.left instanceof SceneLanguageParser.NameExprContext name
+                        && !values.isValueName(name.name.getText())) {
+                    current = new Written(name.name, new ArrayList<>());
+                    written.add(current);
+                    if (names.contains(name.name.getText())) {
+                        current.values().add(values.signed(add.op, add.right));
                     }
+                    continue;
+                }
+                if (names.contains(current.key().getText())) {
+                    // After `material`, a word is a material's name (or a value that holds one).
+                    boolean namesMaterial = current.key().getType() == SceneLanguageParser.FIELD_KEYWORD;
+                    current.values().add(namesMaterial && e instanceof SceneLanguageParser.NameExprContext name
+                            ? values.name(name.name)
+                            : list.get(i) instanceof SceneLanguageParser.ValueContext value ? values.value(value)
+                            : values.expr(e));
                 }
             }
+        }
+        for (Written w : written) {
+            Token key = w.key();
+            List<Value> vs = w.values();
             String name = key.getText();
-            if (!allowed.contains(name)) {
-                String closest = Suggestions.closest(name, allowed);
+            if (!names.contains(name)) {
+                String closest = Suggestions.closest(name, names);
                 String hint = closest == null ? "" : " (did you mean '" + closest + "'?)";
                 if (closest != null) {
                     suggested.add(closest);
                 } else {
-                    hint = " (" + (allowed.size() == 1 ? "its field is " : "its fields are ")
-                            + Suggestions.list(allowed, "and") + ")";
+                    hint = " (" + (names.size() == 1 ? "its field is " : "its fields are ")
+                            + Suggestions.list(names, "and") + ")";
                 }
                 error(key, "unknown field '" + name + "' in " + statement + hint);
                 continue;
@@ -111,7 +170,7 @@ public final class Fields {
             Field first = fields.get(name);
             if (first != null) {
                 error(key, "duplicate field '" + name + "' in " + statement + " (the first is at "
-                        + ErrorLog.where(first.key()) + ")");
+                        + log.where(first.key(), key) + ")");
                 continue;
             }
             fields.put(name, new Field(name, key, vs));
@@ -124,6 +183,7 @@ public final class Fields {
         this.keyword = keyword;
         this.log = log;
         this.materials = null;
+        this.flags = List.of();
         List<Value> vs = new ArrayList<>();
         vs.add(value);
         fields.put(statement, new Field(statement, keyword, vs));
@@ -136,6 +196,18 @@ public final class Fields {
 
     /** Whether the block has the field. */
     public boolean has(String name) {
+        return fields.containsKey(name);
+    }
+
+    /**
+     * Whether the block has the flag {@code name}, a field written without a value
+     * ({@code cylinder { ... open }}); the statement must list it in {@link StatementKind#flags()}. A
+     * value after a flag is a syntax error, reported when the file is parsed.
+     */
+    public boolean flag(String name) {
+        if (!flags.contains(name)) {
+            throw new IllegalArgumentException(name + " is not a flag of " + statement);
+        }
         return fields.containsKey(name);
     }
 
@@ -157,7 +229,7 @@ public final class Fields {
             error(f.key(), message);
         } else {
             failed = true;
-            log.at(v.start(), v.stop(), message);
+            log.at(v.span(), message);
         }
     }
 
@@ -226,7 +298,7 @@ public final class Fields {
                 return mismatch(name, v, "a number");
             }
             if (!valid.test(n.value())) {
-                return invalid(v, name + " " + rule + ", found " + n.token().getText());
+                return invalid(v, name + " " + rule + ", found " + n.text());
             }
             return n.value();
         });
@@ -240,7 +312,7 @@ public final class Fields {
         return read(name, orElse, v -> {
             if (v instanceof Value.NumberValue n) {
                 if (!(n.value() >= 0 && n.value() <= 1)) {
-                    return invalid(v, name + " must lie in [0, 1] (0: off), found " + n.token().getText());
+                    return invalid(v, name + " must lie in [0, 1] (0: off), found " + n.text());
                 }
                 return Cutoff.weight(n.value());
             }
@@ -262,7 +334,7 @@ public final class Fields {
             return null;
         }
         Value v = f.values().get(0);
-        String text = ((Value.NumberValue) v).token().getText();
+        String text = ((Value.NumberValue) v).text();
         if (d != Math.rint(d)) {
             return invalid(v, name + " must be a whole number, found " + text);
         }
@@ -338,15 +410,12 @@ public final class Fields {
         });
     }
 
-    /** The text of a value as written (its tokens from start to stop, spaced as in the source). */
+    /** The text of a number or pair as messages quote it: a literal as written, a computed number as its value. */
     private static String text(Value v) {
         if (v instanceof Value.NumberValue n) {
-            return n.token().getText();
+            return n.text();
         }
-        if (v instanceof Value.PairValue p) {
-            return "<" + p.components().get(0).getText() + ", " + p.components().get(1).getText() + ">";
-        }
-        return v.description();
+        return v instanceof Value.PairValue p ? p.show() : v.description();
     }
 
     /** A string field; {@code orElse} when absent (null makes the field required). */
@@ -398,28 +467,6 @@ public final class Fields {
     }
 
     /**
-     * A flag: a field written without a value ({@code open}). True when present, false when
-     * absent; a value after it is an error (reported; the flag then reads as absent).
-     */
-    public boolean flag(String name) {
-        Field f = fields.get(name);
-        if (f == null) {
-            return false;
-        }
-        if (!f.values().isEmpty()) {
-            Value first = f.values().get(0), last = f.values().get(f.values().size() - 1);
-            failed = true;
-            if (first != null && last != null) {
-                log.at(first.start(), last.stop(), name + " takes no value: write " + name + " alone");
-            } else {
-                log.at(f.key(), name + " takes no value: write " + name + " alone");
-            }
-            return false;
-        }
-        return true;
-    }
-
-    /**
      * The material field of an object, which may be left out: null when absent (the object then
      * takes the material of the group it is in, or of the instance that places it, or the default
      * {@link Material#DEFAULT} at the top level); null too when its value is bad (reported).
@@ -460,22 +507,28 @@ public final class Fields {
     static Rgb color(Value v, String what, ErrorLog log) {
         if (v instanceof Value.NumberValue n) {
             if (!(n.value() >= 0 && n.value() <= 1)) {
-                log.at(n.token(), what + " must lie in [0, 1], found " + n.token().getText());
+                log.at(n.span(), what + " must lie in [0, 1], found " + n.text());
                 return null;
             }
             return Rgb.gray(n.value());
         }
         if (!(v instanceof Value.ColorValue c)) {
-            log.at(v.start(), v.stop(), what + " must be a colour (a number, rgb(r, g, b) or #rrggbb), found "
+            log.at(v.span(), what + " must be a colour (a number, rgb(r, g, b) or #rrggbb), found "
                     + v.description());
             return null;
         }
         boolean ok = true;
-        for (int i = 0; i < c.channels().size(); i++) {
-            Token t = c.channels().get(i);
+        for (int i = 0; i < 3; i++) {
             double x = i == 0 ? c.value().r() : i == 1 ? c.value().g() : c.value().b();
             if (!(x >= 0 && x <= 1)) {
-                log.at(t, what + " channel must lie in [0, 1], found " + t.getText());
+                if (c.channels() != null) {
+                    Value.NumberValue channel = c.channels().get(i);
+                    log.at(channel.span(), what + " channel must lie in [0, 1], found " + channel.text());
+                } else {
+                    log.at(c.span(), what + " channel must lie in [0, 1], found " + Value.format(x)
+                            + " (" + c.show() + ")");
+                    return null; // one error for a computed colour
+                }
                 ok = false;
             }
         }
@@ -530,7 +583,7 @@ public final class Fields {
 
     private <T> T invalid(Value v, String message) {
         failed = true;
-        log.at(v.start(), v.stop(), message);
+        log.at(v.span(), message);
         return null;
     }
 

@@ -64,19 +64,21 @@ public interface StatementKind {
     List<String> fields();
 
     /**
+     * The fields of its block that take no value, flags ({@code cylinder { ... open }}): present
+     * or absent, read with {@link Fields#flag(String)}. Each is also one of {@link #fields()} (the
+     * registry checks it), so that it counts for the spelling suggestions and the highlighting. A
+     * value after a flag is a syntax error at the value ("expected a field name or '}'").
+     */
+    default List<String> flags() {
+        return List.of();
+    }
+
+    /**
      * Whether its block may hold nested statements: the objects of a group. A nested statement in
      * a kind that takes none is an error at the nested keyword.
      */
     default boolean acceptsChildren() {
         return false;
-    }
-
-    /**
-     * The fields written without a value ({@code open} in a cylinder): present or absent. Each is
-     * also one of {@link #fields()}; the block reads it with {@link Fields#flag}.
-     */
-    default List<String> flags() {
-        return List.of();
     }
 
     /** Words that are values of its fields ({@code "smooth"}, {@code "auto"}), which the editor highlights. */

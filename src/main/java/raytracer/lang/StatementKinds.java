@@ -74,9 +74,10 @@ public final class StatementKinds {
             new ObjectStatement());
 
     private static final Set<String> FIELD_NAMES = fieldNames(ALL);
-    private static final Set<String> FLAG_NAMES = flagNames(ALL);
     private static final Map<String, List<StatementKind>> BY_KEYWORD = byKeyword(ALL, FIELD_NAMES);
     private static final MaterialKind MATERIAL = materialKind(ALL);
+    /** The fields and flags of each registered kind, for the questions asked at every value. */
+    private static final Map<StatementKind, Set<String>> NAMES_OF = namesOf(ALL);
 
     private StatementKinds() {
     }
@@ -149,11 +150,6 @@ public final class StatementKinds {
         return false;
     }
 
-    /** Whether a word is a flag of some kind: a field written without a value ({@code open}). */
-    static boolean isFlag(String word) {
-        return FLAG_NAMES.contains(word);
-    }
-
     /** Whether a word is the name of a field of some kind. */
     static boolean isFieldName(String word) {
         return FIELD_NAMES.contains(word);
@@ -161,6 +157,22 @@ public final class StatementKinds {
 
     static Set<String> fieldNames() {
         return FIELD_NAMES;
+    }
+
+    /** Whether {@code word} is a field or a flag of {@code kind}. */
+    static boolean hasField(StatementKind kind, String word) {
+        Set<String> names = NAMES_OF.get(kind);
+        return names != null ? names.contains(word) : kind.fields().contains(word) || kind.flags().contains(word);
+    }
+
+    private static Map<StatementKind, Set<String>> namesOf(List<StatementKind> all) {
+        Map<StatementKind, Set<String>> map = new java.util.IdentityHashMap<>();
+        for (StatementKind k : all) {
+            Set<String> names = new LinkedHashSet<>(k.fields());
+            names.addAll(k.flags());
+            map.put(k, Set.copyOf(names));
+        }
+        return Collections.unmodifiableMap(map);
     }
 
     // ------------------------------------------------------------------------ validation
@@ -221,13 +233,6 @@ public final class StatementKinds {
         Set<String> names = new LinkedHashSet<>();
         for (StatementKind k : all) {
             names.addAll(k.fields());
-        }
-        return Collections.unmodifiableSet(names);
-    }
-
-    static Set<String> flagNames(List<StatementKind> all) {
-        Set<String> names = new LinkedHashSet<>();
-        for (StatementKind k : all) {
             names.addAll(k.flags());
         }
         return Collections.unmodifiableSet(names);

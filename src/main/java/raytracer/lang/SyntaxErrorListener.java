@@ -73,7 +73,7 @@ final class SyntaxErrorListener extends BaseErrorListener {
         StringBuilder sb = new StringBuilder("'");
         s.codePoints().forEach(c -> {
             if (Printable.isUnsafe(c) || Character.isWhitespace(c) && c != ' ') {
-                sb.append(c < 0x100 ? String.format("\\x%02x", c) : String.format("\\u%04x", c));
+                Printable.appendEscape(sb, c);
             } else {
                 sb.appendCodePoint(c);
             }

@@ -10,8 +10,9 @@ import raytracer.lang.LanguageWords;
 
 /**
  * Splits one line of the scene language into coloured tokens for the editor: statements
- * ({@code sphere}, {@code camera}...), field names ({@code radius}, {@code kd}...), the
- * {@code rgb} constructor, numbers, {@code #rrggbb} colours, strings, {@code //} and {@code /* *}{@code /} comments (the
+ * ({@code sphere}, {@code camera}...) and the keywords of the program ({@code let}, {@code for},
+ * {@code macro}...), field names ({@code radius}, {@code kd}...), the {@code rgb} constructor and
+ * the functions ({@code sin}, {@code dot}...), the predefined names ({@code pi}, {@code clock}), numbers, {@code #rrggbb} colours, strings, {@code //} and {@code /* *}{@code /} comments (the
  * latter across lines), punctuation and names. The words come from the language's vocabulary
  * ({@link LanguageWords}), so that a new statement is highlighted without a change here. A small
  * hand lexer, independent of the grammar's parser: it only colours and never rejects anything but
@@ -34,8 +35,14 @@ public final class SceneTokenMaker extends TokenMakerBase {
     /** Field names inside statements. */
     static final Set<String> FIELDS = Set.copyOf(LanguageWords.fieldNames());
 
-    /** Value constructors. */
+    /** Value constructors and the functions of expressions. */
     static final Set<String> FUNCTIONS = Set.copyOf(LanguageWords.functionWords());
+
+    /** The keywords of the program around the statements: let, include, for, if, macro... */
+    static final Set<String> CONTROL = Set.copyOf(LanguageWords.controlKeywords());
+
+    /** The predefined names: pi, clock, frame. */
+    static final Set<String> CONSTANTS = Set.copyOf(LanguageWords.constants());
 
     private static Set<String> union(List<String> a, List<String> b) {
         Set<String> all = new HashSet<>(a);
@@ -118,13 +125,17 @@ public final class SceneTokenMaker extends TokenMakerBase {
                     i++;
                 }
                 String word = new String(a, start, i - start);
-                addToken(a, start, i - 1, wordType(word, previousWord), start + shift);
+                int type = wordType(word, previousWord);
+                if (type != Token.FUNCTION && FUNCTIONS.contains(word) && callFollows(a, i, end)) {
+                    type = Token.FUNCTION; // min(a, b), where min is also a field (box { min ... })
+                }
+                addToken(a, start, i - 1, type, start + shift);
                 previousWord = word;
                 continue;
             } else if ("{}()<>,".indexOf(c) >= 0) {
                 addToken(a, start, start, c == ',' ? Token.OPERATOR : Token.SEPARATOR, start + shift);
                 i++;
-            } else if ("=;:*/+-.".indexOf(c) >= 0) {
+            } else if ("=;:*/+-.^!".indexOf(c) >= 0) {
                 addToken(a, start, start, Token.OPERATOR, start + shift);
                 i++;
             } else {
@@ -154,19 +165,30 @@ public final class SceneTokenMaker extends TokenMakerBase {
         if (FIELDS.contains(word) && SUB_KINDS.contains(word) && !STATEMENTS.contains(word)) {
             return Token.DATA_TYPE;
         }
-        if (STATEMENTS.contains(word)) {
+        if (STATEMENTS.contains(word) || CONTROL.contains(word)) {
             return Token.RESERVED_WORD;
+        }
+        if (CONSTANTS.contains(word)) {
+            return Token.VARIABLE;
         }
         if (KINDS.contains(word)) {
             return Token.RESERVED_WORD_2;
         }
+        if (FIELDS.contains(word)) {
+            return Token.DATA_TYPE; // a field spelt like a function (min) is a function only when called
+        }
         if (FUNCTIONS.contains(word)) {
             return Token.FUNCTION;
         }
-        if (FIELDS.contains(word)) {
-            return Token.DATA_TYPE;
-        }
         return Token.IDENTIFIER;
+    }
+
+    /** Whether the next character after blanks from {@code i} is '(': a word before it is called. */
+    private static boolean callFollows(char[] a, int i, int end) {
+        while (i < end && (a[i] == ' ' || a[i] == '\t')) {
+            i++;
+        }
+        return i < end && a[i] == '(';
     }
 
     private static boolean isDigit(char c) {

@@ -30,8 +30,8 @@ import raytracer.scene.Scene;
 
 /**
  * Animations on the command line: numbered frames, resuming, the animated GIF, and the refusals.
- * The scene language has no clock yet, so the animations here are built in code: the camera
- * moves from frame to frame.
+ * The animations here are built in code (the camera moves from frame to frame); a scene file that
+ * moves with the language's {@code clock} is in LanguageCommandTest.
  */
 class AnimationCommandTest {
 

@@ -237,4 +237,15 @@ class ErrorReportTest {
                 e.stream().map(x -> x.line() + ":" + x.column() + ": " + x.message()).toList());
         assertEquals(2, e.get(0).length());
     }
+
+    @Test
+    void theEndOfAFileWhoseLastLineEndsInABareCarriageReturnIsAtTheEndOfThatLine() {
+        // The line's text leaves its '\r' out; the end of the file is just past the text (found by
+        // the fuzz test: the column was one past that).
+        List<SceneError> e = errors("ambient\r");
+        assertEquals(1, e.size());
+        assertEquals("test.scene:1:8: expected a value after 'ambient' but found end of file\n"
+                + "    ambient\n"
+                + "           ^", e.get(0).format());
+    }
 }

@@ -89,7 +89,12 @@ class StatementKindsTest {
                 "intersection", "difference", "define", "object"), LanguageWords.statementKeywords());
         assertEquals(List.of("directional", "point", "spot", "area"), LanguageWords.subKinds());
         assertEquals(List.of("auto", "off", "on", "schlick", "exact", "flat", "smooth"), LanguageWords.valueWords());
-        assertEquals(List.of("rgb"), LanguageWords.functionWords());
+        assertEquals(List.of("rgb", "sin", "cos", "tan", "asin", "acos", "atan", "sqrt", "exp", "log", "abs", "floor",
+                "ceil", "round", "radians", "degrees", "atan2", "pow", "min", "max", "clamp", "mod", "dot", "cross",
+                "length", "normalize"), LanguageWords.functionWords());
+        assertEquals(List.of("let", "include", "for", "in", "step", "if", "else", "macro", "and", "or", "not"),
+                LanguageWords.controlKeywords());
+        assertEquals(List.of("pi", "clock", "frame"), LanguageWords.constants());
         for (StatementKind k : StatementKinds.all()) {
             assertTrue(LanguageWords.fieldNames().containsAll(k.fields()), k.keyword());
             assertEquals(k.keyword().toLowerCase(Locale.ROOT), k.keyword(), "keywords are lower case");

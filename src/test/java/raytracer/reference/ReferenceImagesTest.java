@@ -16,7 +16,7 @@ import raytracer.render.Renderer;
 import raytracer.scene.Scene;
 
 /**
- * Every scene of {@code scenes/} and {@code scenes/hard/}, small, against the image the
+ * Every scene of {@code scenes/} and {@code scenes/hard/} (and {@code scenes/room/room.scene}), small, against the image the
  * independent {@link ReferenceTracer} says it should give: the report of docs/test-scenes.md in
  * miniature (TestScenesReport writes it at full size).
  */
@@ -30,6 +30,11 @@ class ReferenceImagesTest {
                     s.filter(p -> p.toString().endsWith(".scene")).sorted().forEach(out::add);
                 }
             }
+        }
+        // a scene of several files, in a folder of its own (its materials.scene only defines)
+        Path room = Path.of("scenes", "room", "room.scene");
+        if (Files.isRegularFile(room)) {
+            out.add(room);
         }
         return out;
     }

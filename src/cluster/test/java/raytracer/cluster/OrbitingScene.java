@@ -11,8 +11,8 @@ import raytracer.scene.Scene;
 
 /**
  * An animation built in code, for tests: the camera of {@link TestScenes#mirrors} circles the
- * scene, a quarter turn over the frames. Each frame's image differs. (The scene language's own
- * {@code clock} is not here yet; a scene file renders the same picture in every frame.)
+ * scene, a quarter turn over the frames. Each frame's image differs. (A scene file does the same
+ * with the language's {@code clock}: see SparkLocalTest.)
  */
 record OrbitingScene(int width, int height, int frames, int samples, double adaptive) implements FrameScenes,
         Serializable {

@@ -175,13 +175,15 @@ class SparkLocalTest {
 
     @Test
     void anAnimatedSceneFileWrittenByTheExecutorsToASharedUriGivesTheLocalFrames() throws Exception {
-        // The language has no clock yet: the frames of a file are alike, each one complete.
+        // Each frame is built on an executor from the shipped text, with the clock of its frame: the
+        // sphere moves right by 2 * clock, and the background's red is the clock.
         Path file = dir.resolve("anim.scene");
         Files.writeString(file, """
                 animation { frames 3  fps 12 }
                 image { width 64  height 48 }
+                background rgb(clock, frame / 4, 0)
                 light directional { direction <1, 1, 1>  intensity 1 }
-                sphere { center <0, 0, -3>  radius 1 }
+                sphere { center <-1 + 2 * clock, 0, -3>  radius 0.5 }
                 """);
         SceneSource source = SceneSource.read(file);
         Path shared = Files.createDirectory(dir.resolve("shared"));
@@ -189,12 +191,64 @@ class SparkLocalTest {
         RenderPlan plan = RenderPlan.make(source, file.toString(), options(file.toString(), "-o", uri));
         plan.check(plan.frames());
         render(plan, new ShippedScene(source), false, 0);
+        // With 3 frames the clock is (frame - 1) / 2: 0, 0.5, 1. The corner pixel is background,
+        // rgb(clock, frame / 4, 0): red round(255 (k - 1) / 2), green round(255 k / 4).
+        int[][] corner = {{0, 64}, {128, 128}, {255, 191}};
         for (int k = 1; k <= 3; k++) {
-            Frames.assertSameAsLocal(SceneParser.parse(file, new Frame(k, 3)), shared.resolve(String.format("f-%02d.png", k)));
+            Path f = shared.resolve(String.format("f-%02d.png", k));
+            Frames.assertSameAsLocal(SceneParser.parse(file, new Frame(k, 3)), f);
+            int rgb = javax.imageio.ImageIO.read(f.toFile()).getRGB(0, 0);
+            assertEquals(corner[k - 1][0], (rgb >> 16) & 0xff, f.toString());
+            assertEquals(corner[k - 1][1], (rgb >> 8) & 0xff, f.toString());
+        }
+        // the sphere, at x = -1, 0 and 1 on the axis of the camera's view at distance 3: the middle
+        // of the image is the sphere in frame 2 only (the sky's colour in frames 1 and 3)
+        for (int k = 1; k <= 3; k++) {
+            java.awt.image.BufferedImage image = javax.imageio.ImageIO.read(shared.resolve(String.format("f-%02d.png", k))
+                    .toFile());
+            boolean background = image.getRGB(32, 24) == image.getRGB(0, 0);
+            assertEquals(k != 2, background, "frame " + k);
         }
         try (var files = Files.list(shared)) {
             assertEquals(3, files.count(), "no temporary or checksum file is left");
         }
+    }
+
+    @Test
+    void theFilesASceneIncludesAndTheirMeshesTravelWithTheJob() throws Exception {
+        Path folder = Files.createDirectory(dir.resolve("with-includes"));
+        Files.createDirectories(folder.resolve("lib"));
+        Files.writeString(folder.resolve("lib/tetra.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+        Files.writeString(folder.resolve("lib/objects.scene"), """
+                include "../materials.scene"
+                macro tetra(x) { mesh { file "tetra.obj"  rotate <20, 30, 0>  translate <x, -0.3, -2>  material clay } }
+                """);
+        Files.writeString(folder.resolve("materials.scene"), "material clay { color rgb(0.8, 0.5, 0.3) }\n");
+        Path file = folder.resolve("scene.scene");
+        Files.writeString(file, """
+                image { width 80  height 60 }
+                light directional { direction <1, 1, 1>  intensity 1 }
+                include "lib/objects.scene"
+                tetra(-0.8)  tetra(0.4)
+                """);
+        Scene expected = SceneParser.parse(file);
+        assertEquals(2, expected.objects().size());
+        SceneSource source = SceneSource.read(file);
+        Path out = dir.resolve("includes.png");
+        RenderPlan plan = RenderPlan.make(source, file.toString(), options(file.toString(), "-o", out.toString()));
+        plan.check(plan.frames());
+        ShippedScene shipped = new ShippedScene(source);
+        // the two included files and the mesh, by their names relative to the scene's folder
+        assertEquals(3, shipped.fileCount());
+        assertEquals(List.of("lib/objects.scene", "materials.scene", "lib/tetra.obj"), List.copyOf(source.files().keySet()));
+        try (var walk = Files.walk(folder)) {
+            for (Path p : walk.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                Files.delete(p); // the executors cannot read the scene's folder: it is gone
+            }
+        }
+        render(plan, shipped, false, 1);
+        Frames.assertSameAsLocal(expected, out);
     }
 
     @Test
