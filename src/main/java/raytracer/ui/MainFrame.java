@@ -101,6 +101,21 @@ final class MainFrame extends JFrame implements RenderController.Events {
     static final String DEFAULT_SCENE_RESOURCE = "/raytracer/ui/showcase.scene";
     /** Interval of the progressive display's updates (20 per second). */
     private static final int FRAME_MILLIS = 50;
+    /**
+     * Interval of the updates until a render's first tile is shown: its first tile is on screen
+     * within a few milliseconds of being done rather than up to a whole frame later.
+     */
+    private static final int FIRST_FRAME_MILLIS = 5;
+    /**
+     * {@code -Draytracer.timing=true}: the window prints on standard error how long each render
+     * took from the request (Render, opening a file) to its first tile on screen
+     * (docs/performance.md measures it so).
+     */
+    private static final boolean TIMING = Boolean.getBoolean("raytracer.timing");
+    /** When the latest render was asked for, and whether its first tile has been drawn. */
+    private long requestNanos;
+    private boolean firstTileDrawn = true;
+    private Rendering timed;
     private static final int STATUS_MILLIS = 100;
 
     private final Options options;
@@ -900,6 +915,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
         BufferedImage previous = shown != null && shown.finished() && (region == null || kept != null) ? shown.image : null;
         FrameStore.Key key = currentKey();
         boolean replaces = !frames.isEmpty() && !frames.matches(key);
+        requestNanos = System.nanoTime();
+        firstTileDrawn = false;
         latestRequest = controller.submit(new RenderController.Request(editor.text(), errorFileName, base, settings,
                 previous, region, kept, selected(alphaAction), viewTransform, f, 1, replaces));
         requestFiles.put(latestRequest, errorFileName);
@@ -1583,6 +1600,9 @@ final class MainFrame extends JFrame implements RenderController.Events {
         cancelAction.setEnabled(true);
         status.progress.setIndeterminate(false);
         status.progress.setValue(0);
+        timed = firstTileDrawn ? null : r;
+        frameTimer.setInitialDelay(FIRST_FRAME_MILLIS);
+        frameTimer.setDelay(FIRST_FRAME_MILLIS);
         frameTimer.start();
         frame();
     }
@@ -1678,8 +1698,19 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (r == null) {
             return;
         }
+        boolean anyDone = r.tilesDone() > 0;
         for (Tile t : r.drainChanged()) {
             view.paintImageArea(t.x(), t.y(), t.width(), t.height());
+        }
+        if (anyDone && frameTimer.getDelay() != FRAME_MILLIS) {
+            frameTimer.setDelay(FRAME_MILLIS); // the first finished tile is drawn: back to 20 updates a second
+        }
+        if (anyDone && !firstTileDrawn && r == timed) {
+            firstTileDrawn = true;
+            if (TIMING) {
+                System.err.printf(Locale.ROOT, "first tile on screen %.3f s after the request%n",
+                        (System.nanoTime() - requestNanos) / 1e9);
+            }
         }
         long now = System.nanoTime();
         if (r.finished() || now - lastStatusNanos < STATUS_MILLIS * 1_000_000L) {
