@@ -419,8 +419,24 @@ final class SceneBuilder implements Fields.MaterialSource, Fields.FieldValues, O
         }
     }
 
-    /** Counts one statement run or part of a value computed against {@link Limits#evaluations()}. */
+    /**
+     * Thrown to stop the build when the thread that runs it is interrupted (the window's check
+     * of a text that has changed since).
+     */
+    static final class Interrupted extends RuntimeException {
+        Interrupted() {
+            super(null, null, false, false);
+        }
+    }
+
+    /**
+     * Counts one statement run or part of a value computed against {@link Limits#evaluations()};
+     * every 4096 of them, stops the build if its thread has been interrupted.
+     */
     void evaluated(Token start, Token stop) {
+        if ((evaluations & 0xfff) == 0 && Thread.currentThread().isInterrupted()) {
+            throw new Interrupted();
+        }
         if (++evaluations > limits.evaluations()) {
             log.at(start, stop, "the scene runs more than " + limits.evaluations() + " statements and computations "
                     + "in all: stopped here");

@@ -43,7 +43,8 @@ import raytracer.scene.Scene;
  * scene file and each file it includes must be a regular file of at most
  * {@link #MAX_FILE_BYTES} bytes, and so must each mesh it names (with the mesh reader's own
  * limits). Blocks may be nested at most {@link #MAX_NESTING} deep. Running the scene is bounded
- * too: see {@link SceneBuilder.Limits}.
+ * too: see {@link SceneBuilder.Limits}. A thread that is interrupted while it runs a scene stops
+ * soon after, with one error that says so.
  */
 public final class SceneParser {
 
@@ -249,6 +250,9 @@ public final class SceneParser {
                 return parse(text, display, name, files, log, new ErrorLog.Text(display, text));
             };
             scene = new SceneBuilder(log, frame, loader, limits).build(top);
+        } catch (SceneBuilder.Interrupted e) {
+            log.atFile("the scene stopped being read: its thread was interrupted");
+            scene = null;
         } catch (StackOverflowError e) {
             // MAX_NESTING keeps the parse far from the stack's end; a thread with a tiny stack may still reach it.
             log.at(1, 1, 1, "the scene is nested too deeply to be read");

@@ -150,6 +150,8 @@ final class MainFrame extends JFrame implements RenderController.Events {
     /** Checks the text for errors once typing pauses for this long. */
     static final int CHECK_DELAY_MILLIS = 600;
     private final Timer checkTimer = new Timer(CHECK_DELAY_MILLIS, e -> checkNow());
+    /** The check of the editor's text in progress or waiting, interrupted by the next one (on the event thread). */
+    private java.util.concurrent.Future<?> runningCheck;
     private final ExecutorService checker = Executors.newSingleThreadExecutor(r -> {
         Thread t = new Thread(r, "scene-checker");
         t.setDaemon(true);
@@ -1379,7 +1381,11 @@ final class MainFrame extends JFrame implements RenderController.Events {
         Path base = baseDir();
         raytracer.scene.Frame frame = frameToRender(currentFrame);
         long id = ++checkGeneration;
-        checker.execute(() -> {
+        java.util.concurrent.Future<?> previous = runningCheck;
+        if (previous != null) {
+            previous.cancel(true); // a program that runs long stops at its next statement or value
+        }
+        runningCheck = checker.submit(() -> {
             if (id != checkGeneration) {
                 return; // the text has changed since: only the newest text is checked
             }

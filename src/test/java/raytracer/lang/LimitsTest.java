@@ -115,4 +115,27 @@ class LimitsTest {
                 e.get(0).message());
         assertEquals(100, e.get(0).chain().size());
     }
+
+    @Test
+    void aSceneRunOnAThreadThatIsInterruptedStopsWithAnError() throws Exception {
+        // ten million iterations would take seconds: the thread is interrupted once it has begun
+        String text = "for i in 1 .. 10000000 {\n  let a = i * 2\n}\nsphere { center <0, 0, 0>  radius 1 }\n";
+        java.util.concurrent.atomic.AtomicReference<Object> outcome = new java.util.concurrent.atomic.AtomicReference<>();
+        java.util.concurrent.CountDownLatch started = new java.util.concurrent.CountDownLatch(1);
+        Thread t = new Thread(() -> {
+            started.countDown();
+            try {
+                outcome.set(SceneParser.parse(text, "t.scene", Path.of(".")));
+            } catch (SceneException e) {
+                outcome.set(e);
+            }
+        });
+        t.start();
+        started.await();
+        t.interrupt();
+        t.join(60_000);
+        assertTrue(outcome.get() instanceof SceneException, () -> String.valueOf(outcome.get()));
+        assertEquals(List.of("the scene stopped being read: its thread was interrupted"),
+                ((SceneException) outcome.get()).errors().stream().map(SceneError::message).toList());
+    }
 }
