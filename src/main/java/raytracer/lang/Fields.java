@@ -116,16 +116,15 @@ public final class Fields {
         }
         List<Written> written = new ArrayList<>();
         for (SceneLanguageParser.FieldContext v : block.field()) {
-            Written current = new Written(v.key, new ArrayList<>());
+            // The values: the first (an expression or a block), then the expressions after it.
+            SceneLanguageParser.ValueContext first = v.value();
+            int count = (first != null ? 1 : 0) + v.more.size();
+            Written current = new Written(v.key, new ArrayList<>(count));
             written.add(current);
-            List<ParserRuleContext> list = new ArrayList<>(1 + v.more.size());
-            if (v.value() != null) {
-                list.add(v.value());
-            }
-            list.addAll(v.more);
-            for (int i = 0; i < list.size(); i++) {
-                SceneLanguageParser.ExprContext e = list.get(i) instanceof SceneLanguageParser.ExprValueContext x
-                        ? x.expr() : list.get(i) instanceof SceneLanguageParser.ExprContext x ? x : null;
+            for (int i = 0; i < count; i++) {
+                ParserRuleContext item = first == null ? v.more.get(i) : i == 0 ? first : v.more.get(i - 1);
+                SceneLanguageParser.ExprContext e = item instanceof SceneLanguageParser.ExprValueContext x
+                        ? x.expr() : item instanceof SceneLanguageParser.ExprContext x ? x : null;
                 // Values are written side by side: a word among them that names no value is the
                 // next field's name (a misspelt one, as `radiu` in `radius 1 radiu 2`).
                 if (i > 0 && e instanceof SceneLanguageParser.NameExprContext name
@@ -149,7 +148,7 @@ public final class Fields {
                     boolean namesMaterial = current.key().getType() == SceneLanguageParser.FIELD_KEYWORD;
                     current.values().add(namesMaterial && e instanceof SceneLanguageParser.NameExprContext name
                             ? values.name(name.name)
-                            : list.get(i) instanceof SceneLanguageParser.ValueContext value ? values.value(value)
+                            : item instanceof SceneLanguageParser.ValueContext value ? values.value(value)
                             : values.expr(e));
                 }
             }
