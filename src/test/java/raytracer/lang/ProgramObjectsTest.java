@@ -149,4 +149,33 @@ class ProgramObjectsTest {
         assertTrue(((Cylinder) s.objects().get(0).shape()).isOpen());
         assertEquals(0.5, ((Cylinder) s.objects().get(0).shape()).radius());
     }
+
+    /** The example of the language's specification, as it is written there, with a materials file. */
+    @Test
+    void theSpecificationsExampleBuildsItsScene() throws Exception {
+        Files.writeString(dir.resolve("materials.scene"), "material chrome { ks 0.8 }\nmaterial stone { kd 0.9 }\n");
+        Path scene = Files.writeString(dir.resolve("scene.scene"), """
+                let r = 0.5                                   // a number, vector, colour or string
+                let base = <0, -1 + r, -3>
+                let warm = rgb(1, 0.8 * 0.9, 0.6)
+                include "materials.scene"                     // relative to the including file
+                for i in 0 .. 9 {                             // inclusive; `step s` optional
+                  sphere { center base + <i * 2 * r, 0, -i>  radius r  material chrome }
+                }
+                if r > 0.25 { light point { position <0, 5, 0>  intensity 0.5 } } else { ambient 0.2 }
+                macro pillar(x, h) {
+                  cylinder { base <x, -1, -4>  cap <x, -1 + h, -4>  radius 0.2  material stone }
+                }
+                pillar(-2, 3)  pillar(2, 3)
+                """);
+        SceneParser.Result r = SceneParser.compile(scene, raytracer.scene.Frame.STILL);
+        Scene s = r.scene();
+        assertEquals(List.of(), r.warnings());
+        // ten spheres, then the two pillars; r > 0.25, so the point light and no ambient
+        assertEquals(12, s.objects().size());
+        assertEquals(1, s.lights().size());
+        // the sphere of i = 9: base + <9, 0, -9> = <9, -0.5, -12>
+        assertEquals(new Vec3(9, -0.5, -12), ((raytracer.geometry.Sphere) s.objects().get(9).shape()).center());
+        assertInstanceOf(Cylinder.class, s.objects().get(10).shape());
+    }
 }
