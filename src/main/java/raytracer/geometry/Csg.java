@@ -252,17 +252,11 @@ public final class Csg implements Composite {
     public double intersect(Ray ray, double tMax, LeafHit where) {
         Crossings buffer = BUFFER.get();
         int base = buffer.size();
-        crossings(ray, buffer);
+        int i = firstAhead(ray, buffer, base);
         double found = Double.POSITIVE_INFINITY;
-        for (int i = base; i < buffer.size(); i++) {
-            double t = buffer.t(i);
-            if (t > 0) {
-                if (t < tMax) {
-                    found = t;
-                    where.set(buffer.leaf(i), 0);
-                }
-                break;
-            }
+        if (i >= 0 && buffer.t(i) < tMax) {
+            found = buffer.t(i);
+            where.set(buffer.leaf(i), 0);
         }
         buffer.truncate(base);
         return found;
@@ -272,17 +266,24 @@ public final class Csg implements Composite {
     public double intersect(Ray ray, double tMax, int primitive) {
         Crossings buffer = BUFFER.get();
         int base = buffer.size();
-        crossings(ray, buffer);
-        double found = Double.POSITIVE_INFINITY;
-        for (int i = base; i < buffer.size(); i++) {
-            double t = buffer.t(i);
-            if (t > 0) {
-                found = t < tMax ? t : Double.POSITIVE_INFINITY;
-                break;
-            }
-        }
+        int i = firstAhead(ray, buffer, base);
+        double found = i >= 0 && buffer.t(i) < tMax ? buffer.t(i) : Double.POSITIVE_INFINITY;
         buffer.truncate(base);
         return found;
+    }
+
+    /**
+     * Adds the solid's crossings along {@code ray} to {@code buffer} from {@code base} on, and
+     * gives the index of the first one in front of the ray's origin ({@code t > 0}), or -1.
+     */
+    private int firstAhead(Ray ray, Crossings buffer, int base) {
+        crossings(ray, buffer);
+        for (int i = base; i < buffer.size(); i++) {
+            if (buffer.t(i) > 0) {
+                return i;
+            }
+        }
+        return -1;
     }
 
     @Override

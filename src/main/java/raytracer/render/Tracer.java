@@ -209,22 +209,20 @@ public final class Tracer {
      * {@link #settle} until the next {@link #beginPixel}.
      */
     void traceSample(Ray ray, double[] out, ShadingTrace.Recorder rec) {
-        key = 1;
-        cr = cg = cb = 0;
-        stack.push(ray, 1, 1, 1, 0, -1, PRIMARY);
-        run(1, rec);
-        out[0] = cr;
-        out[1] = cg;
-        out[2] = cb;
-        pathKey = key;
+        traceTree(ray, 1, out, rec);
     }
 
     /** One camera sample without any cutoff: the model's value. */
     void traceStrict(Ray ray, double[] out, ShadingTrace.Recorder rec) {
+        traceTree(ray, 0, out, rec);
+    }
+
+    /** The tree of rays of one camera sample, with the cutoff's thresholds times {@code scale} (see {@link #run}). */
+    private void traceTree(Ray ray, double scale, double[] out, ShadingTrace.Recorder rec) {
         key = 1;
         cr = cg = cb = 0;
         stack.push(ray, 1, 1, 1, 0, -1, PRIMARY);
-        run(0, rec);
+        run(scale, rec);
         out[0] = cr;
         out[1] = cg;
         out[2] = cb;
