@@ -14,7 +14,6 @@ import picocli.CommandLine.Parameters;
 @Command(name = "raytracer", mixinStandardHelpOptions = true, versionProvider = Main.Version.class,
         description = {"A raytracer of the reference shading model.",
                 "Without a subcommand, opens the window on SCENE (or on the bundled default scene)."},
-        subcommands = {RenderCommand.class, BenchCommand.class, AccuracyCommand.class},
         footer = {"", "Exit codes: 0 success, 1 failure (I/O or internal), 2 bad usage or scene errors."})
 public final class Main implements Callable<Integer> {
 
@@ -52,6 +51,7 @@ public final class Main implements Callable<Integer> {
 
     private static int run(Main main, String[] args, PrintWriter out, PrintWriter err) {
         CommandLine cl = new CommandLine(main);
+        addSubcommands(cl, args.length > 0 ? args[0] : "");
         // The descriptions are written in lines of up to about 100 characters: print them as written.
         cl.setUsageHelpWidth(USAGE_WIDTH);
         cl.setOut(out);
@@ -61,6 +61,30 @@ public final class Main implements Callable<Integer> {
             return FAILURE;
         });
         return cl.execute(args);
+    }
+
+    /**
+     * Adds the subcommands to {@code cl} that arguments starting with {@code first} can use: the
+     * one it names; none when it is a scene to open in the window (or there are no arguments);
+     * all of them before an option (the program's own help lists them). Picocli reads a
+     * command's annotations, fields and types when it is added, which in a fresh JVM costs tens
+     * of milliseconds a command: a render need not pay for the benchmark's and the study's, nor
+     * the window for any.
+     */
+    private static void addSubcommands(CommandLine cl, String first) {
+        switch (first) {
+            case "render" -> cl.addSubcommand(new RenderCommand());
+            case "bench" -> cl.addSubcommand(new BenchCommand());
+            case "accuracy" -> cl.addSubcommand(new AccuracyCommand());
+            default -> {
+                if (!first.startsWith("-")) {
+                    return;
+                }
+                cl.addSubcommand(new RenderCommand());
+                cl.addSubcommand(new BenchCommand());
+                cl.addSubcommand(new AccuracyCommand());
+            }
+        }
     }
 
     static final class Version implements CommandLine.IVersionProvider {

@@ -138,6 +138,22 @@ class CommandLineTest {
     }
 
     @Test
+    void theProgramsHelpListsEverySubcommandAndEachSubcommandIsReachable() {
+        Run r = run("--help");
+        assertEquals(0, r.code(), r.err());
+        for (String command : new String[] {"render", "bench", "accuracy"}) {
+            assertTrue(r.out().contains("  " + command + " "), "help lacks " + command + ": " + r.out());
+            Run sub = run(command, "--help");
+            assertEquals(0, sub.code(), sub.err());
+            assertTrue(sub.out().startsWith("Usage: raytracer " + command + " "), sub.out());
+        }
+        // An error in a subcommand's options names the subcommand by its full name.
+        Run bad = run("bench", "--runs", "x");
+        assertEquals(2, bad.code());
+        assertTrue(bad.err().contains("raytracer bench"), bad.err());
+    }
+
+    @Test
     void badUsageExitsWith2() {
         assertEquals(2, run("render", "scenes/sphere.scene").code()); // no -o
         assertEquals(2, run("render", "scenes/sphere.scene", "-o", "x.png", "--width", "0").code());
