@@ -53,7 +53,13 @@
       <artifactId>imageio-pnm</artifactId>
       <version>3.13.1</version>
     </dependency>
-    <!-- TGA is written by TwelveMonkeys; PNG, TIFF, JPEG and BMP by the JDK's own writers. -->
+    <!-- PNG is encoded by PNGJ through an ImageIO writer of the project's (raytracer.image.PngImageWriter). -->
+    <dependency>
+      <groupId>ar.com.hjg</groupId>
+      <artifactId>pngj</artifactId>
+      <version>2.1.0</version>
+    </dependency>
+    <!-- TGA is written by TwelveMonkeys; TIFF, JPEG and BMP by the JDK's own writers. -->
     <dependency>
       <groupId>com.twelvemonkeys.imageio</groupId>
       <artifactId>imageio-tga</artifactId>

@@ -95,9 +95,12 @@ public final class ImageFiles {
         AtomicOutput.write(target, file -> encode(image, file, format, OutputOptions.DEFAULT));
     }
 
+    /** The side of the image {@link #prepare} encodes. */
+    private static final int PREPARE_SIZE = 192;
+
     /**
      * Loads and initialises what writing {@code format} with {@code options} needs (ImageIO's
-     * registry of writers, the writer, AWT's colour models and rasters) by encoding an 8 x 8 image
+     * registry of writers, the writer, AWT's colour models and rasters) by encoding a 192 x 192 image
      * into memory, and discards it. For a command that knows its output from the start: called
      * on a thread of its own while the scene is read, it takes the classes' loading and
      * initialisation off the path to the written file. Writes no file; safe to call from any thread.
@@ -107,7 +110,10 @@ public final class ImageFiles {
             return;
         }
         try {
-            RowsImage image = new RowsImage(PixelRows.of(new Framebuffer(8, 8)), options.bitsFor(format),
+            // Large enough (110,592 samples) for the JIT to compile the conversion of the rows
+            // and the encoder's loops while the scene is read, small enough to take a few
+            // milliseconds once they are.
+            RowsImage image = new RowsImage(PixelRows.of(new Framebuffer(PREPARE_SIZE, PREPARE_SIZE)), options.bitsFor(format),
                     options.gamma(), false, options.alpha(), options.background());
             java.awt.image.RenderedImage converted = format.streamsRows() ? image
                     : format == ImageFormat.TGA ? image.toStandardBufferedImage() : image.toBufferedImage();
@@ -139,7 +145,10 @@ public final class ImageFiles {
     /** ImageIO's PNG quality: 1 is the fastest deflate level, 0 the smallest file. */
     private static final float PNG_COMPRESSION_QUALITY = 0.75f;
 
-    /** The writer for each format: the JDK's where it has one that writes what we need, else TwelveMonkeys'. */
+    /**
+     * The writer for each format: for PNG the project's own ({@link PngImageWriter}, through
+     * PNGJ); else the JDK's where it has one that writes what we need, else TwelveMonkeys'.
+     */
     private static ImageWriter writerFor(ImageFormat format) throws IOException {
         String name = switch (format) {
             case PNG -> "png";
@@ -152,7 +161,8 @@ public final class ImageFiles {
         };
         // The JDK's TIFF writer writes 16-bit and float samples (TwelveMonkeys' does not), and its
         // BMP writer takes any RGB image (TwelveMonkeys' only 4-byte ABGR).
-        String preferred = format == ImageFormat.PPM || format == ImageFormat.TGA ? "com.twelvemonkeys." : "com.sun.imageio.";
+        String preferred = format == ImageFormat.PNG ? "raytracer.image."
+                : format == ImageFormat.PPM || format == ImageFormat.TGA ? "com.twelvemonkeys." : "com.sun.imageio.";
         ImageWriter first = null;
         for (Iterator<ImageWriter> it = ImageIO.getImageWritersByFormatName(name); it.hasNext(); ) {
             ImageWriter w = it.next();
