@@ -6,6 +6,7 @@ import java.util.concurrent.Callable;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Parameters;
+import raytracer.lang.SceneParser;
 
 /**
  * The program: {@code raytracer [SCENE]} opens the window, {@code raytracer render ...} renders
@@ -37,6 +38,13 @@ public final class Main implements Callable<Integer> {
     }
 
     public static void main(String[] args) {
+        // The scene language's first use costs a fresh JVM a few hundred milliseconds of class
+        // loading and table building: done here on a second core while picocli reads the
+        // arguments (every command but --help and --version reads a scene).
+        Thread language = new Thread(SceneParser::prepare, "scene-language-setup");
+        language.setDaemon(true);
+        language.setPriority(Thread.NORM_PRIORITY - 1);
+        language.start();
         Main main = new Main();
         int code = run(main, args, new PrintWriter(System.out, true), new PrintWriter(System.err, true));
         if (code != OK || !main.windowOpened) {

@@ -184,6 +184,47 @@ public final class SceneParser {
     }
 
     /**
+     * A short scene in the statements most scenes use, for {@link #prepare}: the lexer's and the
+     * parser's tables, the registry of statements, the builder's code and ANTLR's prediction
+     * states it reaches are those a first real scene needs.
+     */
+    static final String PREPARE_SCENE = """
+            image { width 64 height 48 }
+            camera { position <0, 1, 5> look_at <0, 0, 0> fov 45 }
+            render { depth 3 }
+            ambient rgb(0.1, 0.1, 0.1)
+            background 0.2
+            light directional { direction <-1, 2, 1> intensity rgb(1, 0.9, 0.8) }
+            light point { position <2, 4, 3> intensity 0.5 }
+            material m { color rgb(0.9, 0.2, 0.1) kd 0.7 ks 0.3 n 40 }
+            let k = 2 * 3 + -1 ^ 2
+            plane { point <0, -1, 0> normal <0, 1, 0> material m }
+            for i in 0 .. 3 {
+                if i < 2 and not (i == 1) {
+                    sphere { center <i * 1.5 - k, sin(30 * i), -2> radius 0.5 + 0.1 * i material m }
+                } else {
+                    box { min <-1, -1, -1> max <1, 1, 1> material m }
+                }
+            }
+            triangle { vertices <0, 0, 0> <1, 0, 0> <0, 1, 0> material m }
+            """;
+
+    /**
+     * Reads a short built-in scene and discards it: in a fresh JVM the first scene read loads and
+     * initialises the language's classes (ANTLR's tables among them) and fills ANTLR's shared
+     * prediction cache, a few hundred milliseconds that a program can spend on another thread
+     * while it does something else (reads its command line, opens its window). Safe to call from
+     * any thread, at the same time as real parses; does nothing observable.
+     */
+    public static void prepare() {
+        try {
+            parse(PREPARE_SCENE, "prepare.scene", SceneFiles.folder(null, new InputFiles()), Frame.STILL);
+        } catch (SceneException | RuntimeException e) {
+            // Only a head start: a real scene reports its own errors.
+        }
+    }
+
+    /**
      * Builds the scene written in {@code source}.
      *
      * @param fileName the name errors are reported under; an include of the file of that name in
