@@ -1714,8 +1714,9 @@ final class MainFrame extends JFrame implements RenderController.Events {
         if (anyDone && !firstTileDrawn && r == timed) {
             firstTileDrawn = true;
             if (TIMING) {
-                System.err.printf(Locale.ROOT, "first tile on screen %.3f s after the request%n",
-                        (System.nanoTime() - requestNanos) / 1e9);
+                System.err.printf(Locale.ROOT, "first tile on screen %.3f s after the request, %.3f s after the JVM's start%n",
+                        (System.nanoTime() - requestNanos) / 1e9,
+                        java.lang.management.ManagementFactory.getRuntimeMXBean().getUptime() / 1e3);
             }
         }
         long now = System.nanoTime();
