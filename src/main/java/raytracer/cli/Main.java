@@ -59,7 +59,7 @@ public final class Main implements Callable<Integer> {
 
     private static int run(Main main, String[] args, PrintWriter out, PrintWriter err) {
         CommandLine cl = new CommandLine(main);
-        addSubcommands(cl, args.length > 0 ? args[0] : "");
+        addSubcommands(cl, args);
         // The descriptions are written in lines of up to about 100 characters: print them as written.
         cl.setUsageHelpWidth(USAGE_WIDTH);
         cl.setOut(out);
@@ -72,22 +72,25 @@ public final class Main implements Callable<Integer> {
     }
 
     /**
-     * Adds the subcommands to {@code cl} that arguments starting with {@code first} can use: the
-     * one it names; none when it is a scene to open in the window (or there are no arguments);
-     * all of them before an option (the program's own help lists them). Picocli reads a
+     * Adds the subcommands to {@code cl} that {@code args} can use: the one the first argument
+     * names; none for the window (no argument, or one scene); else all of them (the program's
+     * own help lists them, and a misspelt subcommand gets its suggestion). Picocli reads a
      * command's annotations, fields and types when it is added, which in a fresh JVM costs tens
      * of milliseconds a command: a render need not pay for the benchmark's and the study's, nor
      * the window for any.
      */
-    private static void addSubcommands(CommandLine cl, String first) {
+    private static void addSubcommands(CommandLine cl, String[] args) {
+        String first = args.length > 0 ? args[0] : "";
         switch (first) {
             case "render" -> cl.addSubcommand(new RenderCommand());
             case "bench" -> cl.addSubcommand(new BenchCommand());
             case "accuracy" -> cl.addSubcommand(new AccuracyCommand());
             default -> {
-                if (!first.startsWith("-")) {
-                    return;
+                if (args.length <= 1 && !first.startsWith("-")) {
+                    return; // the window, on the scene named or the default one
                 }
+                // An option, or more words than the window takes (a misspelt subcommand, for
+                // which picocli suggests the right one): all of them.
                 cl.addSubcommand(new RenderCommand());
                 cl.addSubcommand(new BenchCommand());
                 cl.addSubcommand(new AccuracyCommand());
