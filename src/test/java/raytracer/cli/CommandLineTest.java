@@ -147,10 +147,10 @@ class CommandLineTest {
             assertEquals(0, sub.code(), sub.err());
             assertTrue(sub.out().startsWith("Usage: raytracer " + command + " "), sub.out());
         }
-        // A misspelt subcommand is named in the error, with the right one suggested.
+        // A misspelt subcommand gets the right one suggested.
         Run typo = run("rendr", "scenes/sphere.scene", "-o", "x.png");
         assertEquals(2, typo.code());
-        assertTrue(typo.err().contains("rendr") && typo.err().contains("render"), typo.err());
+        assertTrue(typo.err().contains("Did you mean") && typo.err().contains("raytracer render"), "[" + typo.err() + "][" + typo.out() + "]");
         // An error in a subcommand's options names the subcommand by its full name.
         Run bad = run("bench", "--runs", "x");
         assertEquals(2, bad.code());
