@@ -13,6 +13,8 @@ final class AxisFrame {
 
     final double bx, by, bz;
     final double ax, ay, az, ux, uy, uz, vx, vy, vz;
+    /** The unit axis and its opposite, as vectors (the normals of end discs). */
+    final Vec3 axis, minusAxis;
 
     /** @param axis any non-zero finite vector; it is normalised */
     AxisFrame(Vec3 origin, Vec3 axis) {
@@ -31,10 +33,12 @@ final class AxisFrame {
         vx = q;
         vy = sign + ay * ay * p;
         vz = -ay;
+        this.axis = new Vec3(ax, ay, az);
+        this.minusAxis = this.axis.negate();
     }
 
     Vec3 axis() {
-        return new Vec3(ax, ay, az);
+        return axis;
     }
 
     /** Frame coordinates of point {@code (x, y, z)}: u, v, then axis. */

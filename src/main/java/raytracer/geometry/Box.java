@@ -28,6 +28,8 @@ import raytracer.math.Vec3;
  */
 public final class Box implements Shape {
 
+    private static final Vec3 MINUS_X = new Vec3(-1, 0, 0), MINUS_Y = new Vec3(0, -1, 0), MINUS_Z = new Vec3(0, 0, -1);
+
     private final double x0, y0, z0, x1, y1, z1;
     private final double magnitude;
 
@@ -72,11 +74,10 @@ public final class Box implements Shape {
     }
 
     /**
-     * The entry and exit of the line, with their faces: {@code out[0] = t_near, out[1] = t_far,
-     * out[2] = axis of the near face, out[3] = axis of the far face}; false when the line misses
-     * the box or only touches it ({@code t_near >= t_far}).
+     * The face of the line's entry or exit nearest {@code t}, as {@code 2 axis + (1 if the high
+     * face)}, or -1 when the line misses the box or only touches it ({@code t_near >= t_far}).
      */
-    private boolean span(Ray ray, double[] out) {
+    private int face(Ray ray, double t) {
         double tn = Double.NEGATIVE_INFINITY, tf = Double.POSITIVE_INFINITY;
         int an = -1, af = -1;
         for (int k = 0; k < 3; k++) {
@@ -86,7 +87,7 @@ public final class Box implements Shape {
             double hi = k == 0 ? x1 : k == 1 ? y1 : z1;
             if (d == 0) {
                 if (!(o >= lo && o < hi)) {
-                    return false;
+                    return -1;
                 }
                 continue;
             }
@@ -102,34 +103,30 @@ public final class Box implements Shape {
             }
         }
         if (!(tn < tf)) {
-            return false;
+            return -1;
         }
-        out[0] = tn;
-        out[1] = tf;
-        out[2] = an;
-        out[3] = af;
-        return true;
+        boolean entering = Math.abs(t - tn) <= Math.abs(t - tf);
+        int axis = entering ? an : af;
+        double d = axis == 0 ? ray.dx : axis == 1 ? ray.dy : ray.dz;
+        boolean high = entering ? d < 0 : d > 0;
+        return 2 * axis + (high ? 1 : 0);
     }
 
     @Override
     public double intersect(Ray ray, double tMax, int primitive) {
-        double[] s = new double[2];
-        if (!enterExit(ray, s)) {
-            return Double.POSITIVE_INFINITY;
-        }
-        double tn = s[0], tf = s[1];
-        if (tn > 0) {
-            return tn < tMax ? tn : Double.POSITIVE_INFINITY;
-        }
-        return tf > 0 && tf < tMax ? tf : Double.POSITIVE_INFINITY;
+        return enterExit(ray, tMax, null);
     }
 
-    /** The slab test of {@link #span} without the faces: {@code s[0], s[1]} the entry and exit; false on a miss. */
-    private boolean enterExit(Ray ray, double[] s) {
+    /**
+     * The slab test without the faces. With {@code out}: adds the entry and the exit to it when the
+     * line meets the box, and returns 0. Without: returns the first of them in {@code (0, tMax)},
+     * or {@link Double#POSITIVE_INFINITY}.
+     */
+    private double enterExit(Ray ray, double tMax, Crossings out) {
         double tn = Double.NEGATIVE_INFINITY, tf = Double.POSITIVE_INFINITY;
         if (ray.dx == 0) {
             if (!(ray.ox >= x0 && ray.ox < x1)) {
-                return false;
+                return Double.POSITIVE_INFINITY;
             }
         } else {
             double a = (x0 - ray.ox) / ray.dx, b = (x1 - ray.ox) / ray.dx;
@@ -138,7 +135,7 @@ public final class Box implements Shape {
         }
         if (ray.dy == 0) {
             if (!(ray.oy >= y0 && ray.oy < y1)) {
-                return false;
+                return Double.POSITIVE_INFINITY;
             }
         } else {
             double a = (y0 - ray.oy) / ray.dy, b = (y1 - ray.oy) / ray.dy;
@@ -147,16 +144,25 @@ public final class Box implements Shape {
         }
         if (ray.dz == 0) {
             if (!(ray.oz >= z0 && ray.oz < z1)) {
-                return false;
+                return Double.POSITIVE_INFINITY;
             }
         } else {
             double a = (z0 - ray.oz) / ray.dz, b = (z1 - ray.oz) / ray.dz;
             tn = Math.max(tn, ray.dz > 0 ? a : b);
             tf = Math.min(tf, ray.dz > 0 ? b : a);
         }
-        s[0] = tn;
-        s[1] = tf;
-        return tn < tf;
+        if (!(tn < tf)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        if (out != null) {
+            out.add(tn, 0);
+            out.add(tf, 0);
+            return 0;
+        }
+        if (tn > 0) {
+            return tn < tMax ? tn : Double.POSITIVE_INFINITY;
+        }
+        return tf > 0 && tf < tMax ? tf : Double.POSITIVE_INFINITY;
     }
 
     @Override
@@ -166,28 +172,22 @@ public final class Box implements Shape {
 
     @Override
     public boolean crossings(Ray ray, Crossings out) {
-        double[] s = new double[2];
-        if (enterExit(ray, s)) {
-            out.add(s[0], 0);
-            out.add(s[1], 0);
-        }
+        enterExit(ray, Double.POSITIVE_INFINITY, out);
         return false;
     }
 
     @Override
     public SurfacePoint surfaceAt(Ray ray, double t, int primitive) {
-        double[] s = new double[4];
         double px = ray.ox + t * ray.dx, py = ray.oy + t * ray.dy, pz = ray.oz + t * ray.dz;
         int axis;
         boolean high;
-        if (span(ray, s)) {
-            boolean entering = Math.abs(t - s[0]) <= Math.abs(t - s[1]);
-            axis = (int) (entering ? s[2] : s[3]);
-            double d = axis == 0 ? ray.dx : axis == 1 ? ray.dy : ray.dz;
-            high = entering ? d < 0 : d > 0;
+        int f = face(ray, t);
+        if (f >= 0) {
+            axis = f >> 1;
+            high = (f & 1) != 0;
         } else { // not reached for a reported hit; the face nearest the point
-            double[] gap = {Math.min(px - x0, x1 - px), Math.min(py - y0, y1 - py), Math.min(pz - z0, z1 - pz)};
-            axis = gap[0] <= gap[1] && gap[0] <= gap[2] ? 0 : gap[1] <= gap[2] ? 1 : 2;
+            double gx = Math.min(px - x0, x1 - px), gy = Math.min(py - y0, y1 - py), gz = Math.min(pz - z0, z1 - pz);
+            axis = gx <= gy && gx <= gz ? 0 : gy <= gz ? 1 : 2;
             high = axis == 0 ? x1 - px < px - x0 : axis == 1 ? y1 - py < py - y0 : z1 - pz < pz - z0;
         }
         px = clamp(px, x0, x1);
@@ -196,13 +196,13 @@ public final class Box implements Shape {
         Vec3 n;
         if (axis == 0) {
             px = high ? x1 : x0;
-            n = high ? Vec3.X : new Vec3(-1, 0, 0);
+            n = high ? Vec3.X : MINUS_X;
         } else if (axis == 1) {
             py = high ? y1 : y0;
-            n = high ? Vec3.Y : new Vec3(0, -1, 0);
+            n = high ? Vec3.Y : MINUS_Y;
         } else {
             pz = high ? z1 : z0;
-            n = high ? Vec3.Z : new Vec3(0, 0, -1);
+            n = high ? Vec3.Z : MINUS_Z;
         }
         return new SurfacePoint(new Vec3(px, py, pz), n, magnitude);
     }

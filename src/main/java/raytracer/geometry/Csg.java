@@ -52,6 +52,8 @@ public final class Csg implements Composite {
     private final Operation op;
     private final Shape[] children;
     private final Composite[] composites;
+    /** The children that are spheres (null for the others), to call them without an interface dispatch. */
+    private final Sphere[] spheres;
     private final int[] leafOffset;
     private final int leafCount;
     private final Aabb bounds;
@@ -70,6 +72,7 @@ public final class Csg implements Composite {
         this.op = op;
         this.children = children.toArray(new Shape[0]);
         this.composites = new Composite[this.children.length];
+        this.spheres = new Sphere[this.children.length];
         this.leafOffset = new int[this.children.length];
         int leaves = 0;
         for (int i = 0; i < this.children.length; i++) {
@@ -79,6 +82,9 @@ public final class Csg implements Composite {
                         + " does not enclose a volume");
             }
             leafOffset[i] = leaves;
+            if (c instanceof Sphere sphere) {
+                spheres[i] = sphere;
+            }
             if (c instanceof Composite k) {
                 composites[i] = k;
                 leaves = Math.addExact(leaves, k.leafCount());
@@ -145,47 +151,53 @@ public final class Csg implements Composite {
         return true;
     }
 
-    /** The combined state from the children's states {@code inside[at .. at + n - 1]} (0 or 1). */
-    private boolean combine(int[] inside, int at, int n) {
+    /**
+     * The combined state from the inside state of the first child ({@code firstIn}) and the number
+     * of children inside ({@code count}): of all the children for a union or an intersection, of
+     * all but the first for a difference. The same function of the children's states as "any",
+     * "all", "the first and none of the others", kept as a count so that a crossing updates it in
+     * constant time.
+     */
+    private boolean combined(boolean firstIn, int count) {
         switch (op) {
             case UNION:
-                for (int i = 0; i < n; i++) {
-                    if (inside[at + i] != 0) {
-                        return true;
-                    }
-                }
-                return false;
+                return count > 0;
             case INTERSECTION:
-                for (int i = 0; i < n; i++) {
-                    if (inside[at + i] == 0) {
-                        return false;
-                    }
-                }
-                return true;
+                return count == children.length;
             default:
-                if (inside[at] == 0) {
-                    return false;
-                }
-                for (int i = 1; i < n; i++) {
-                    if (inside[at + i] != 0) {
-                        return false;
-                    }
-                }
-                return true;
+                return firstIn && count == 0;
         }
     }
 
     @Override
     public boolean crossings(Ray ray, Crossings out) {
+        return merge(ray, out, false, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * The solid's crossings along the ray's line appended to {@code out} (see {@link #crossings});
+     * with {@code ahead}, only those up to the first with {@code t > 0}, and none at or beyond
+     * {@code tMax}: what {@link #intersect} needs, the same values as far as they go.
+     *
+     * <p>Only the children whose crossings are not yet used up take part in the merge: the others
+     * keep their state, which enters the combined state through the count of children inside.
+     */
+    private boolean merge(Ray ray, Crossings out, boolean ahead, double tMax) {
         int n = children.length;
         int base = out.size();
-        // Scratch: start[0..n] of each child's crossings, next[0..n-1], inside[0..n-1] (0 or 1).
-        int s0 = out.reserve(3 * n + 1);
-        int st = s0, nx = s0 + n + 1, in = nx + n;
+        // Scratch: start[0..n] of each child's crossings, next[0..n-1], inside[0..n-1] (0 or 1),
+        // active[0..n-1]: the children with crossings left, in their order.
+        int s0 = out.reserve(4 * n + 1);
+        int st = s0, nx = s0 + n + 1, in = nx + n, act = in + n;
         for (int i = 0; i < n; i++) {
             int from = out.size();
-            boolean inside = mayMeet(ray, i) && children[i].crossings(ray, out);
-            out.offsetLeaves(from, leafOffset[i]);
+            boolean inside = false;
+            if (mayMeet(ray, i)) {
+                // The common leaves called directly (their classes are final), the others through the interface.
+                Sphere sphere = spheres[i];
+                inside = sphere != null ? sphere.crossings(ray, out) : children[i].crossings(ray, out);
+                out.offsetLeaves(from, leafOffset[i]);
+            }
             out.scratch[st + i] = from;
             out.scratch[in + i] = inside ? 1 : 0;
             if (i == 0 && op != Operation.UNION && !inside && out.size() == from) {
@@ -196,44 +208,61 @@ public final class Csg implements Composite {
             }
         }
         int[] sc = out.scratch;
-        sc[st + n] = out.size();
-        boolean state = combine(sc, in, n);
-        boolean initial = state;
+        int end = out.size();
+        sc[st + n] = end;
+        boolean difference = op == Operation.DIFFERENCE;
+        int active = 0, count = 0;
         for (int i = 0; i < n; i++) {
             sc[nx + i] = sc[st + i];
+            if (sc[st + i] < sc[st + i + 1]) {
+                sc[act + active++] = i;
+            }
+            if (sc[in + i] != 0 && !(difference && i == 0)) {
+                count++;
+            }
         }
-        int end = sc[st + n];
-        while (true) {
-            // The smallest pending t over the children.
-            double t = Double.POSITIVE_INFINITY;
-            boolean any = false;
-            for (int i = 0; i < n; i++) {
-                if (sc[nx + i] < sc[st + i + 1]) {
-                    double ti = out.t(sc[nx + i]);
-                    if (!any || ti < t) {
-                        t = ti;
-                        any = true;
-                    }
+        boolean state = combined(sc[in] != 0, count);
+        boolean initial = state;
+        while (active > 0) {
+            // The smallest pending t over the children (the first child's on a tie).
+            double t = out.t(sc[nx + sc[act]]);
+            for (int j = 1; j < active; j++) {
+                double ti = out.t(sc[nx + sc[act + j]]);
+                if (ti < t) {
+                    t = ti;
                 }
             }
-            if (!any) {
-                break;
+            if (ahead && t >= tMax) {
+                break; // nothing from here on is a hit before tMax
             }
-            // Apply every crossing at exactly t, remembering the first that goes each way.
+            // Apply every crossing at exactly t, remembering the first that goes each way; drop the
+            // children whose crossings are used up.
             int inLeaf = -1, outLeaf = -1;
-            for (int i = 0; i < n; i++) {
-                while (sc[nx + i] < sc[st + i + 1] && out.t(sc[nx + i]) == t) {
-                    sc[in + i] ^= 1;
-                    boolean entersResult = (op == Operation.DIFFERENCE && i > 0) != (sc[in + i] == 1);
-                    if (entersResult && inLeaf < 0) {
-                        inLeaf = out.leaf(sc[nx + i]);
-                    } else if (!entersResult && outLeaf < 0) {
-                        outLeaf = out.leaf(sc[nx + i]);
+            int kept = 0;
+            for (int j = 0; j < active; j++) {
+                int i = sc[act + j];
+                int k = sc[nx + i], e = sc[st + i + 1];
+                while (k < e && out.t(k) == t) {
+                    int now = sc[in + i] ^ 1;
+                    sc[in + i] = now;
+                    if (!(difference && i == 0)) {
+                        count += now == 1 ? 1 : -1;
                     }
-                    sc[nx + i]++;
+                    boolean entersResult = (difference && i > 0) != (now == 1);
+                    if (entersResult && inLeaf < 0) {
+                        inLeaf = out.leaf(k);
+                    } else if (!entersResult && outLeaf < 0) {
+                        outLeaf = out.leaf(k);
+                    }
+                    k++;
+                }
+                sc[nx + i] = k;
+                if (k < e) {
+                    sc[act + kept++] = i;
                 }
             }
-            boolean now = combine(sc, in, n);
+            active = kept;
+            boolean now = combined(sc[in] != 0, count);
             if (now != state) {
                 int leaf = now ? inLeaf : outLeaf;
                 if (leaf < 0) { // cannot happen for a consistent solid; keep the state change anyway
@@ -241,6 +270,9 @@ public final class Csg implements Composite {
                 }
                 out.add(t, leaf);
                 state = now;
+                if (ahead && t > 0) {
+                    break; // the first crossing in front of the origin: the hit
+                }
             }
         }
         out.moveDown(end, base);
@@ -250,9 +282,9 @@ public final class Csg implements Composite {
 
     @Override
     public double intersect(Ray ray, double tMax, LeafHit where) {
-        Crossings buffer = BUFFER.get();
+        Crossings buffer = where.crossings();
         int base = buffer.size();
-        int i = firstAhead(ray, buffer, base);
+        int i = firstAhead(ray, buffer, base, tMax);
         double found = Double.POSITIVE_INFINITY;
         if (i >= 0 && buffer.t(i) < tMax) {
             found = buffer.t(i);
@@ -266,18 +298,19 @@ public final class Csg implements Composite {
     public double intersect(Ray ray, double tMax, int primitive) {
         Crossings buffer = BUFFER.get();
         int base = buffer.size();
-        int i = firstAhead(ray, buffer, base);
+        int i = firstAhead(ray, buffer, base, tMax);
         double found = i >= 0 && buffer.t(i) < tMax ? buffer.t(i) : Double.POSITIVE_INFINITY;
         buffer.truncate(base);
         return found;
     }
 
     /**
-     * Adds the solid's crossings along {@code ray} to {@code buffer} from {@code base} on, and
-     * gives the index of the first one in front of the ray's origin ({@code t > 0}), or -1.
+     * Adds the solid's crossings along {@code ray} to {@code buffer} from {@code base} on, as far
+     * as the first one in front of the ray's origin ({@code t > 0}) and below {@code tMax}, and
+     * gives its index, or -1.
      */
-    private int firstAhead(Ray ray, Crossings buffer, int base) {
-        crossings(ray, buffer);
+    private int firstAhead(Ray ray, Crossings buffer, int base, double tMax) {
+        merge(ray, buffer, true, tMax);
         for (int i = base; i < buffer.size(); i++) {
             if (buffer.t(i) > 0) {
                 return i;

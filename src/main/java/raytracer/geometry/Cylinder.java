@@ -24,21 +24,26 @@ import raytracer.math.Vec3;
  * {@code 0 <= z < h} (the box's rule); no NaN can arise. The open cylinder reports each root of
  * the side whose height lies in {@code [0, h]}.
  *
+ * <p>The slab, the choice of faces and the end discs are those of every {@link AxialQuadric}.
+ *
  * <p>Hit points are projected back onto the surface (radially onto the side, along the axis onto
  * an end, then clamped to it); normals point out (the end discs along {@code -+ axis}).
  */
-public final class Cylinder implements Shape {
+public final class Cylinder extends AxialQuadric {
 
     /** Bound on the rounding of {@code C}, relative to {@code |f| (|O| + r)}: see the sphere's {@link Sphere#C_ROUNDING}. */
     static final double C_ROUNDING = 0x1p-49;
 
-    private final Vec3 base, cap;
-    private final double radius, r2, h;
-    private final boolean open;
-    private final AxisFrame frame;
-    private final double magnitude;
+    private final double radius, r2;
 
     public Cylinder(Vec3 base, Vec3 cap, double radius, boolean open) {
+        super(base, cap, checkedLength(base, cap, radius), open, radius);
+        this.radius = radius;
+        this.r2 = radius * radius;
+    }
+
+    /** The distance from base to cap, after the checks of the arguments; throws on a bad one. */
+    private static double checkedLength(Vec3 base, Vec3 cap, double radius) {
         if (!base.isFinite() || !cap.isFinite() || !GeometryRange.contains(base) || !GeometryRange.contains(cap)) {
             throw new IllegalArgumentException("cylinder base and cap must be finite and not exceed "
                     + GeometryRange.MAX + " in magnitude");
@@ -47,21 +52,11 @@ public final class Cylinder implements Shape {
             throw new IllegalArgumentException("cylinder radius must be positive and not exceed " + GeometryRange.MAX
                     + ": " + radius);
         }
-        Vec3 axis = cap.minus(base);
-        double length = axis.length();
+        double length = cap.minus(base).length();
         if (!(length > 0) || !Double.isFinite(length)) {
             throw new IllegalArgumentException("cylinder base and cap must be distinct points");
         }
-        this.base = base;
-        this.cap = cap;
-        this.radius = radius;
-        this.r2 = radius * radius;
-        this.h = length;
-        this.open = open;
-        this.frame = new AxisFrame(base, axis);
-        // The frame's rounding (see AxisFrame) is a few ulps of |p - base| <= h + r, on top of the
-        // point's own: twice the sum covers both (see RayOffset).
-        this.magnitude = 2 * (Math.max(base.maxAbs(), cap.maxAbs()) + h + radius);
+        return length;
     }
 
     /**
@@ -76,52 +71,32 @@ public final class Cylinder implements Shape {
         return new Cylinder(t.point(base), t.point(cap), radius * k, open);
     }
 
-    public Vec3 base() {
-        return base;
-    }
-
-    public Vec3 cap() {
-        return cap;
-    }
-
     public double radius() {
         return radius;
     }
 
-    public boolean isOpen() {
-        return open;
-    }
-
     /**
-     * The ray in the frame and the side's two roots: {@code w[0..2]} origin, {@code w[3..5]}
-     * direction, {@code w[6], w[7]} the roots in order; returns 0 when the line misses the
-     * infinite cylinder, 1 when it is parallel to the axis and inside it (no roots), 2 with roots.
+     * The side's two roots, in order: {@link #MISS} when the line misses the infinite cylinder,
+     * {@link #EVERYWHERE} when it is parallel to the axis and inside it (no roots), else
+     * {@link #BETWEEN}.
      */
-    private int side(Ray ray, double[] w) {
-        frame.pointIn(ray.ox, ray.oy, ray.oz, w);
-        double ox = w[0], oy = w[1], oz = w[2];
-        frame.directionIn(ray.dx, ray.dy, ray.dz, w);
-        double dx = w[0], dy = w[1], dz = w[2];
-        w[0] = ox;
-        w[1] = oy;
-        w[2] = oz;
-        w[3] = dx;
-        w[4] = dy;
-        w[5] = dz;
+    @Override
+    double side(double ox, double oy, double oz, double dx, double dy, double dz, int mode, double arg,
+                Crossings out) {
         double a = dx * dx + dy * dy;
         double olen = Math.sqrt(ox * ox + oy * oy);
         if (a == 0) {
-            return olen < radius ? 1 : 0;
+            return end(olen < radius ? EVERYWHERE : MISS, 0, 0, oz, dz, mode, arg, out);
         }
         double b = ox * dx + oy * dy;
         double k = b / a;
         double lx = ox - k * dx, ly = oy - k * dy;
         double disc = r2 - (lx * lx + ly * ly);
         if (Double.isNaN(disc)) { // a direction within underflow of the axis: parallel
-            return olen < radius ? 1 : 0;
+            return end(olen < radius ? EVERYWHERE : MISS, 0, 0, oz, dz, mode, arg, out);
         }
         if (!(disc >= 0)) {
-            return 0;
+            return end(MISS, 0, 0, oz, dz, mode, arg, out);
         }
         double c = (olen - radius) * (olen + radius);
         double q = -(b + Math.copySign(Math.sqrt(a * disc), b));
@@ -129,129 +104,22 @@ public final class Cylinder implements Shape {
         double t0 = Math.abs(c) <= C_ROUNDING * f * (olen + radius) || q == 0 ? 0 : c / q;
         double t1 = q / a;
         if (!Double.isFinite(t1)) { // nearly parallel: the far root lies beyond any double
-            return olen < radius ? 1 : 0;
+            return end(olen < radius ? EVERYWHERE : MISS, 0, 0, oz, dz, mode, arg, out);
         }
-        w[6] = Math.min(t0, t1);
-        w[7] = Math.max(t0, t1);
-        return 2;
-    }
-
-    /**
-     * The interval of the closed cylinder: {@code w[8], w[9]} the entry and exit, {@code w[10],
-     * w[11]} their faces (0 side, 1 base end, 2 cap end); false when the line misses it.
-     */
-    private boolean span(Ray ray, double[] w) {
-        int s = side(ray, w);
-        if (s == 0) {
-            return false;
-        }
-        double oz = w[2], dz = w[5];
-        double tn = s == 2 ? w[6] : Double.NEGATIVE_INFINITY, tf = s == 2 ? w[7] : Double.POSITIVE_INFINITY;
-        double fn = 0, ff = 0;
-        if (dz == 0) {
-            if (!(oz >= 0 && oz < h)) {
-                return false;
-            }
-        } else {
-            double ta = -oz / dz, tb = (h - oz) / dz;
-            double near = dz > 0 ? ta : tb, far = dz > 0 ? tb : ta;
-            if (near > tn) {
-                tn = near;
-                fn = dz > 0 ? 1 : 2;
-            }
-            if (far < tf) {
-                tf = far;
-                ff = dz > 0 ? 2 : 1;
-            }
-        }
-        if (!(tn < tf)) {
-            return false;
-        }
-        w[8] = tn;
-        w[9] = tf;
-        w[10] = fn;
-        w[11] = ff;
-        return true;
+        return end(BETWEEN, Math.min(t0, t1), Math.max(t0, t1), oz, dz, mode, arg, out);
     }
 
     @Override
-    public double intersect(Ray ray, double tMax, int primitive) {
-        double[] w = new double[12];
-        if (open) {
-            if (side(ray, w) != 2) {
-                return Double.POSITIVE_INFINITY;
-            }
-            for (int i = 6; i <= 7; i++) {
-                double t = w[i];
-                double z = w[2] + t * w[5];
-                if (t > 0 && t < tMax && z >= 0 && z <= h) {
-                    return t;
-                }
-            }
-            return Double.POSITIVE_INFINITY;
-        }
-        if (!span(ray, w)) {
-            return Double.POSITIVE_INFINITY;
-        }
-        if (w[8] > 0) {
-            return w[8] < tMax ? w[8] : Double.POSITIVE_INFINITY;
-        }
-        return w[9] > 0 && w[9] < tMax ? w[9] : Double.POSITIVE_INFINITY;
+    SurfacePoint sidePoint(double x, double y, double z, double rho) {
+        double nx = rho > 0 ? x / rho : 1, ny = rho > 0 ? y / rho : 0;
+        double zc = z < 0 ? 0 : z > h ? h : z;
+        return new SurfacePoint(frame.pointOut(radius * nx, radius * ny, zc), frame.directionOut(nx, ny, 0),
+                magnitude);
     }
 
     @Override
-    public boolean isSolid() {
-        return !open;
-    }
-
-    @Override
-    public boolean crossings(Ray ray, Crossings out) {
-        if (open) {
-            throw new UnsupportedOperationException("an open cylinder is not a solid");
-        }
-        double[] w = new double[12];
-        if (span(ray, w)) {
-            out.add(w[8], 0);
-            out.add(w[9], 0);
-        }
-        return false;
-    }
-
-    @Override
-    public SurfacePoint surfaceAt(Ray ray, double t, int primitive) {
-        double[] w = new double[12];
-        int face = 0;
-        if (!open && span(ray, w)) {
-            face = (int) (Math.abs(t - w[8]) <= Math.abs(t - w[9]) ? w[10] : w[11]);
-        } else {
-            side(ray, w);
-        }
-        double x = w[0] + t * w[3], y = w[1] + t * w[4], z = w[2] + t * w[5];
-        double rho = Math.sqrt(x * x + y * y);
-        if (face == 0) {
-            double nx = rho > 0 ? x / rho : 1, ny = rho > 0 ? y / rho : 0;
-            double zc = z < 0 ? 0 : z > h ? h : z;
-            return new SurfacePoint(frame.pointOut(radius * nx, radius * ny, zc), frame.directionOut(nx, ny, 0),
-                    magnitude);
-        }
-        if (rho > radius) {
-            x *= radius / rho;
-            y *= radius / rho;
-        }
-        Vec3 n = face == 1 ? frame.axis().negate() : frame.axis();
-        return new SurfacePoint(frame.pointOut(x, y, face == 1 ? 0 : h), n, magnitude);
-    }
-
-    @Override
-    public Aabb bounds(int primitive) {
-        // Each end disc spans r sqrt(1 - a_i^2) along axis i.
-        Vec3 a = frame.axis();
-        Vec3 e = new Vec3(radius * Math.sqrt(Math.max(0, 1 - a.x() * a.x())),
-                radius * Math.sqrt(Math.max(0, 1 - a.y() * a.y())), radius * Math.sqrt(Math.max(0, 1 - a.z() * a.z())));
-        Aabb ends = Aabb.of(base.minus(e), base.plus(e), cap.minus(e), cap.plus(e));
-        double pad = 0x1p-40 * ends.magnitude();
-        Vec3 p = new Vec3(pad, pad, pad);
-        return new Aabb(ends.min().minus(p), ends.max().plus(p));
+    double endRadius(int face) {
+        return radius;
     }
 
     @Override

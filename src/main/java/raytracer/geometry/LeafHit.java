@@ -13,10 +13,26 @@ public final class LeafHit {
     public int leaf;
     /** The primitive of that leaf (a triangle of a mesh; 0 for single shapes). */
     public int primitive;
+    /**
+     * Scratch space for the crossings of a {@link Csg} found through this record, made on first
+     * use: the caller's per-thread record carries it, so that no per-thread lookup is needed on
+     * each intersection.
+     */
+    private Crossings crossings;
 
     /** Sets both fields. */
     public void set(int leaf, int primitive) {
         this.leaf = leaf;
         this.primitive = primitive;
+    }
+
+    /** The scratch crossings that go with this record (see {@link Crossings}). */
+    Crossings crossings() {
+        Crossings c = crossings;
+        if (c == null) {
+            c = new Crossings();
+            crossings = c;
+        }
+        return c;
     }
 }

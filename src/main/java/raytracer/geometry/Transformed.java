@@ -87,18 +87,16 @@ public final class Transformed implements Composite {
         return new Aabb(a.min().minus(p), a.max().plus(p));
     }
 
-    /**
-     * The ray in the shape's frame, with a unit direction, and {@code L = |M^-1 d|} in
-     * {@code len[0]}: a parameter {@code t'} of the frame is {@code t' / L} in the world.
-     */
-    private Ray local(Ray ray, double[] len) {
+    /** {@code L = |M^-1 d|}: a parameter {@code t'} of the frame is {@code t' / L} in the world. */
+    private static double length(double dx, double dy, double dz) {
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    /** The ray in the shape's frame, with the unit direction {@code (dx, dy, dz) / len} ({@code M^-1 d / L}). */
+    private Ray local(Ray ray, double dx, double dy, double dz, double len) {
         Transform t = transform;
-        double dx = t.inverseDx(ray.dx, ray.dy, ray.dz), dy = t.inverseDy(ray.dx, ray.dy, ray.dz),
-                dz = t.inverseDz(ray.dx, ray.dy, ray.dz);
-        double l = Math.sqrt(dx * dx + dy * dy + dz * dz);
-        len[0] = l;
         return new Ray(t.inverseX(ray.ox, ray.oy, ray.oz), t.inverseY(ray.ox, ray.oy, ray.oz),
-                t.inverseZ(ray.ox, ray.oy, ray.oz), dx / l, dy / l, dz / l);
+                t.inverseZ(ray.ox, ray.oy, ray.oz), dx / len, dy / len, dz / len);
     }
 
     /** The world parameter of a parameter of the frame, or +inf when it is not in {@code (0, tMax)}. */
@@ -117,9 +115,11 @@ public final class Transformed implements Composite {
 
     @Override
     public double intersect(Ray ray, double tMax, int primitive) {
-        double[] l = new double[1];
-        Ray r = local(ray, l);
-        double len = l[0];
+        Transform m = transform;
+        double dx = m.inverseDx(ray.dx, ray.dy, ray.dz), dy = m.inverseDy(ray.dx, ray.dy, ray.dz),
+                dz = m.inverseDz(ray.dx, ray.dy, ray.dz);
+        double len = length(dx, dy, dz);
+        Ray r = local(ray, dx, dy, dz, len);
         double lMax = tMax * len;
         double tl = composite == null ? shape.intersect(r, lMax, 0) : composite.intersect(r, lMax, 0);
         return world(tl, len, tMax);
@@ -127,9 +127,11 @@ public final class Transformed implements Composite {
 
     @Override
     public double intersect(Ray ray, double tMax, LeafHit where) {
-        double[] l = new double[1];
-        Ray r = local(ray, l);
-        double len = l[0];
+        Transform m = transform;
+        double dx = m.inverseDx(ray.dx, ray.dy, ray.dz), dy = m.inverseDy(ray.dx, ray.dy, ray.dz),
+                dz = m.inverseDz(ray.dx, ray.dy, ray.dz);
+        double len = length(dx, dy, dz);
+        Ray r = local(ray, dx, dy, dz, len);
         double lMax = tMax * len;
         if (composite == null) {
             where.set(0, 0);
@@ -140,9 +142,11 @@ public final class Transformed implements Composite {
 
     @Override
     public boolean occluded(Ray ray, double tMax) {
-        double[] l = new double[1];
-        Ray r = local(ray, l);
-        double len = l[0];
+        Transform m = transform;
+        double dx = m.inverseDx(ray.dx, ray.dy, ray.dz), dy = m.inverseDy(ray.dx, ray.dy, ray.dz),
+                dz = m.inverseDz(ray.dx, ray.dy, ray.dz);
+        double len = length(dx, dy, dz);
+        Ray r = local(ray, dx, dy, dz, len);
         double lMax = tMax * len;
         if (composite != null) {
             return composite.occluded(r, lMax);
@@ -157,9 +161,11 @@ public final class Transformed implements Composite {
 
     @Override
     public SurfacePoint surfaceAt(Ray ray, double t, int leaf, int primitive) {
-        double[] l = new double[1];
-        Ray r = local(ray, l);
-        double len = l[0];
+        Transform m = transform;
+        double dx = m.inverseDx(ray.dx, ray.dy, ray.dz), dy = m.inverseDy(ray.dx, ray.dy, ray.dz),
+                dz = m.inverseDz(ray.dx, ray.dy, ray.dz);
+        double len = length(dx, dy, dz);
+        Ray r = local(ray, dx, dy, dz, len);
         SurfacePoint s = composite == null ? shape.surfaceAt(r, t * len, primitive)
                 : composite.surfaceAt(r, t * len, leaf, primitive);
         return out(s);
@@ -191,11 +197,14 @@ public final class Transformed implements Composite {
 
     @Override
     public boolean crossings(Ray ray, Crossings out) {
-        double[] l = new double[1];
-        Ray r = local(ray, l);
+        Transform m = transform;
+        double dx = m.inverseDx(ray.dx, ray.dy, ray.dz), dy = m.inverseDy(ray.dx, ray.dy, ray.dz),
+                dz = m.inverseDz(ray.dx, ray.dy, ray.dz);
+        double len = length(dx, dy, dz);
+        Ray r = local(ray, dx, dy, dz, len);
         int from = out.size();
         boolean inside = shape.crossings(r, out);
-        out.divide(from, l[0]);
+        out.divide(from, len);
         return inside;
     }
 
