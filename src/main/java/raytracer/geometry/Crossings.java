@@ -60,6 +60,23 @@ public final class Crossings {
         }
     }
 
+    /** Sets the parameter of crossing {@code i}. */
+    void set(int i, double at) {
+        t[i] = at;
+    }
+
+    /** Sorts the parameters of crossings {@code from ..} (their leaves stay where they are: for crossings of one leaf). */
+    void sortParameters(int from) {
+        Arrays.sort(t, from, size);
+    }
+
+    /** Multiplies the parameters of crossings {@code from ..} by {@code factor > 0}. */
+    void multiply(int from, double factor) {
+        for (int i = from; i < size; i++) {
+            t[i] *= factor;
+        }
+    }
+
     /** Adds {@code offset} to the leaves of crossings {@code from ..}. */
     void offsetLeaves(int from, int offset) {
         if (offset != 0) {

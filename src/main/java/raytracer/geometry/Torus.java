@@ -79,10 +79,12 @@ public final class Torus implements Shape {
     }
 
     /**
-     * The real roots of the ray's line, in increasing order, in ray parameters: written to
-     * {@code out[0..]} (room for 8), their number returned (0 to 4, a double root twice).
+     * The real roots of the ray's line, in increasing order, in ray parameters (0 to 4, a double
+     * root twice). With {@code out}: appended to it, and 0 returned. Without: the first of them in
+     * {@code (0, tMax)}, or {@link Double#POSITIVE_INFINITY}, found as the roots come (in order),
+     * without looking for the later ones.
      */
-    int roots(Ray ray, double[] out) {
+    private double roots(Ray ray, double tMax, Crossings out) {
         double inv = 1 / major;
         double ox = ray.ox * inv, oy = ray.oy * inv, oz = ray.oz * inv;
         double dx = ray.dx, dy = ray.dy, dz = ray.dz;
@@ -94,7 +96,7 @@ public final class Torus implements Shape {
         double bound = 1 + rr;
         double h2 = (bound * bound - m2) / dd;
         if (!(h2 >= 0)) {
-            return 0;
+            return Double.POSITIVE_INFINITY;
         }
         double half = Math.sqrt(h2);
         // Slightly wider than the bounding sphere and the slab, for their rounding: the signs of G decide.
@@ -102,7 +104,7 @@ public final class Torus implements Shape {
         double lo = -half - pad, hi = half + pad;
         if (dy == 0) {
             if (Math.abs(py) > rr) {
-                return 0;
+                return Double.POSITIVE_INFINITY;
             }
         } else {
             double ya = (-rr - py) / dy, yb = (rr - py) / dy;
@@ -110,7 +112,7 @@ public final class Torus implements Shape {
             hi = Math.min(hi, Math.max(ya, yb) + pad);
         }
         if (!(lo < hi)) {
-            return 0;
+            return Double.POSITIVE_INFINITY;
         }
         // The quartic in s (the parameter from the moved origin): |p|^2 = dd s^2 + 2 B s + m2,
         // x^2 + z^2 = a s^2 + 2 b s + c.
@@ -119,66 +121,139 @@ public final class Torus implements Shape {
         double a = dx * dx + dz * dz, b = px * dx + pz * dz, c = px * px + pz * pz;
         double c4 = dd * dd, c3 = 4 * dd * bq, c2 = 4 * bq * bq + 2 * dd * kk - 4 * a, c1 = 4 * bq * kk - 8 * b;
         // Critical points of the quartic: roots of P' = 4 c4 s^3 + 3 c3 s^2 + 2 c2 s + c1 in (lo, hi),
-        // bracketed by the roots of P'' = 12 c4 s^2 + 6 c3 s + 2 c2.
-        double[] ends = new double[6];
-        int ne = 0;
-        ends[ne++] = lo;
-        double[] q = new double[2];
-        int nq = quadraticRoots(12 * c4, 6 * c3, 2 * c2, q);
-        for (int i = 0; i < nq; i++) {
-            if (q[i] > lo && q[i] < hi) {
-                ends[ne++] = q[i];
-            }
-        }
-        ends[ne++] = hi;
-        double[] crit = new double[5];
-        int nc = 0;
-        crit[nc++] = lo;
-        for (int i = 0; i + 1 < ne; i++) {
-            double u = ends[i], v = ends[i + 1];
-            double fu = cubic(c4, c3, c2, c1, u), fv = cubic(c4, c3, c2, c1, v);
-            if (fu == 0) {
-                if (u > crit[nc - 1]) {
-                    crit[nc++] = u;
+        // bracketed by lo, the roots of P'' = 12 c4 s^2 + 6 c3 s + 2 c2 inside (lo, hi), and hi
+        // (e0 .. e3, the first ne of them).
+        double qa = 12 * c4, qb = 6 * c3, qc = 2 * c2;
+        double e1 = hi, e2 = hi, e3 = hi;
+        int ne = 1;
+        if (qa == 0) {
+            if (qb != 0) {
+                double r = -qc / qb;
+                if (r > lo && r < hi) {
+                    e1 = r;
+                    ne++;
                 }
-            } else if ((fu < 0) != (fv < 0) && fv != 0) {
-                crit[nc++] = cubicRoot(c4, c3, c2, c1, u, v, fu);
+            }
+        } else {
+            double disc = qb * qb - 4 * qa * qc;
+            if (disc >= 0) {
+                double q = -0.5 * (qb + Math.copySign(Math.sqrt(disc), qb));
+                if (q == 0) {
+                    if (0 > lo && 0 < hi) {
+                        e1 = 0;
+                        ne++;
+                    }
+                } else {
+                    double r0 = q / qa, r1 = qc / q;
+                    double rmin = Math.min(r0, r1), rmax = Math.max(r0, r1);
+                    if (rmin > lo && rmin < hi) {
+                        e1 = rmin;
+                        ne++;
+                    }
+                    if (rmax > lo && rmax < hi) {
+                        if (ne == 1) {
+                            e1 = rmax;
+                        } else {
+                            e2 = rmax;
+                        }
+                        ne++;
+                    }
+                }
             }
         }
-        crit[nc++] = hi;
-        // The roots of G between consecutive critical points.
-        int n = 0;
-        double gPrev = g(px, py, pz, dx, dy, dz, crit[0]);
-        for (int i = 0; i + 1 < nc; i++) {
-            double u = crit[i], v = crit[i + 1];
+        ne++; // hi: e1, e2 or e3, whichever follows the roots
+        // The critical points found in the intervals (e_i, e_i+1) of P', then hi: the roots of G
+        // lie between consecutive ones, and are taken as each critical point is found.
+        int from = out == null ? 0 : out.size();
+        int n = 0; // roots found
+        boolean onSurface = false, seenPositive = false, haveNonPositive = false;
+        double lastNonPositive = 0;
+        double prev = lo, gPrev = g(px, py, pz, dx, dy, dz, lo);
+        int interval = 0; // index of the interval (prev, v) among the critical points
+        for (int i = 0; i < ne; i++) {
+            double v;
+            if (i + 1 < ne) {
+                double u = i == 0 ? lo : i == 1 ? e1 : e2, w = i == 0 ? e1 : i == 1 ? e2 : e3;
+                double fu = cubic(c4, c3, c2, c1, u), fw = cubic(c4, c3, c2, c1, w);
+                if (fu == 0) {
+                    if (!(u > prev)) {
+                        continue;
+                    }
+                    v = u;
+                } else if ((fu < 0) != (fw < 0) && fw != 0) {
+                    v = cubicRoot(c4, c3, c2, c1, u, w, fu);
+                } else {
+                    continue;
+                }
+            } else {
+                v = hi;
+            }
             double gu = gPrev, gv = g(px, py, pz, dx, dy, dz, v);
+            double u = prev;
+            prev = v;
             gPrev = gv;
+            int k = interval++;
+            // 0, 1 or 2 roots in (u, v): a root exactly at a critical point touches the tube, a
+            // double root, counted twice (in and out) as a tangent sphere's is; at the end of the
+            // span, a simple one.
+            int count;
+            double r;
             if (gu == 0) {
-                // A root exactly at a critical point touches the tube: a double root, counted twice
-                // (in and out) as a tangent sphere's is; at the end of the span, a simple one.
-                out[n++] = tc + u;
-                if (i > 0) {
-                    out[n++] = tc + u;
-                }
+                r = tc + u;
+                count = k > 0 ? 2 : 1;
             } else if ((gu < 0) != (gv < 0) && gv != 0) {
-                out[n++] = tc + refine(px, py, pz, dx, dy, dz, u, v, gu);
+                r = tc + refine(px, py, pz, dx, dy, dz, u, v, gu);
+                count = 1;
+            } else {
+                continue;
             }
+            for (int j = 0; j < count; j++) {
+                if (out != null) {
+                    out.add(r, 0);
+                    n++;
+                    continue;
+                }
+                if (n++ == 0) {
+                    onSurface = onSurface(ox, oy, oz);
+                }
+                // Without the origin on the surface, the first positive root is the hit. With it,
+                // the root nearest the origin is the origin itself (0): the last non-positive root
+                // or the first positive one, whichever is nearer (the former on a tie).
+                if (onSurface) {
+                    if (!(r > 0)) {
+                        lastNonPositive = r;
+                        haveNonPositive = true;
+                        continue;
+                    }
+                    if (!seenPositive) {
+                        seenPositive = true;
+                        if (!haveNonPositive || Math.abs(r) < Math.abs(lastNonPositive)) {
+                            continue;
+                        }
+                    }
+                }
+                double t = r * major;
+                if (t > 0) {
+                    return t < tMax ? t : Double.POSITIVE_INFINITY;
+                }
+            }
+        }
+        if (out == null) {
+            return Double.POSITIVE_INFINITY;
         }
         if (n > 0 && onSurface(ox, oy, oz)) {
             // The root at the origin, whichever sign rounding gave it, is the origin itself.
-            int nearest = 0;
-            for (int i = 1; i < n; i++) {
-                if (Math.abs(out[i]) < Math.abs(out[nearest])) {
+            int nearest = from;
+            for (int i = from + 1; i < from + n; i++) {
+                if (Math.abs(out.t(i)) < Math.abs(out.t(nearest))) {
                     nearest = i;
                 }
             }
-            out[nearest] = 0;
-            java.util.Arrays.sort(out, 0, n);
+            out.set(nearest, 0);
+            out.sortParameters(from);
         }
-        for (int i = 0; i < n; i++) {
-            out[i] *= major;
-        }
-        return n;
+        out.multiply(from, major);
+        return 0;
     }
 
     /**
@@ -272,40 +347,9 @@ public final class Torus implements Shape {
         return x;
     }
 
-    /** Real roots of {@code a s^2 + b s + c} in increasing order (the stable pair); their number. */
-    static int quadraticRoots(double a, double b, double c, double[] out) {
-        if (a == 0) {
-            if (b == 0) {
-                return 0;
-            }
-            out[0] = -c / b;
-            return 1;
-        }
-        double disc = b * b - 4 * a * c;
-        if (!(disc >= 0)) {
-            return 0;
-        }
-        double q = -0.5 * (b + Math.copySign(Math.sqrt(disc), b));
-        if (q == 0) {
-            out[0] = 0;
-            return 1;
-        }
-        double r0 = q / a, r1 = c / q;
-        out[0] = Math.min(r0, r1);
-        out[1] = Math.max(r0, r1);
-        return 2;
-    }
-
     @Override
     public double intersect(Ray ray, double tMax, int primitive) {
-        double[] r = new double[8];
-        int n = roots(ray, r);
-        for (int i = 0; i < n; i++) {
-            if (r[i] > 0) {
-                return r[i] < tMax ? r[i] : Double.POSITIVE_INFINITY;
-            }
-        }
-        return Double.POSITIVE_INFINITY;
+        return roots(ray, tMax, null);
     }
 
     @Override
@@ -315,13 +359,10 @@ public final class Torus implements Shape {
 
     @Override
     public boolean crossings(Ray ray, Crossings out) {
-        double[] r = new double[8];
-        int n = roots(ray, r);
-        for (int i = 0; i < n; i++) {
-            out.add(r[i], 0);
-        }
-        if ((n & 1) != 0) { // a root lost to rounding at a tangency: keep inside and outside paired
-            out.truncate(out.size() - n);
+        int from = out.size();
+        roots(ray, Double.POSITIVE_INFINITY, out);
+        if (((out.size() - from) & 1) != 0) { // a root lost to rounding at a tangency: keep inside and outside paired
+            out.truncate(from);
         }
         return false;
     }
