@@ -41,10 +41,13 @@ public final class Main implements Callable<Integer> {
         // The scene language's first use costs a fresh JVM a few hundred milliseconds of class
         // loading and table building: done here on a second core while picocli reads the
         // arguments (every command but --help and --version reads a scene).
-        Thread language = new Thread(SceneParser::prepare, "scene-language-setup");
-        language.setDaemon(true);
-        language.setPriority(Thread.NORM_PRIORITY - 1);
-        language.start();
+        // -Draytracer.prepare=false turns it off, to measure what it saves (docs/performance.md).
+        if (!"false".equals(System.getProperty("raytracer.prepare"))) {
+            Thread language = new Thread(SceneParser::prepare, "scene-language-setup");
+            language.setDaemon(true);
+            language.setPriority(Thread.NORM_PRIORITY - 1);
+            language.start();
+        }
         Main main = new Main();
         int code = run(main, args, new PrintWriter(System.out, true), new PrintWriter(System.err, true));
         if (code != OK || !main.windowOpened) {
