@@ -2,8 +2,6 @@ package raytracer.accel;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.RecursiveAction;
-import java.util.concurrent.atomic.AtomicInteger;
 import raytracer.geometry.Aabb;
 import raytracer.geometry.Composite;
 import raytracer.geometry.Hit;
@@ -33,11 +31,11 @@ import raytracer.geometry.Watertight;
  * its triangles in sequence (72 bytes a triangle: see docs/performance.md for what it buys).
  *
  * <h2>Build</h2>
- * Top-down, with the surface area heuristic evaluated over {@value #BINS} bins of the centroids
- * along the axis where they spread most (Wald 2007); nodes of more than {@value #SAMPLE_ABOVE}
+ * Top-down, with the surface area heuristic evaluated over {@value BvhBuilder#BINS} bins of the centroids
+ * along the axis where they spread most (Wald 2007); nodes of more than {@value BvhBuilder#SAMPLE_ABOVE}
  * entries choose their split on an even sample of them. A node becomes a leaf when no split is
- * cheaper than testing its entries, up to {@value #MAX_LEAF} of them. Subtrees above
- * {@value #PARALLEL_MIN} entries are built in parallel on the common fork-join pool, each task
+ * cheaper than testing its entries, up to {@value BvhBuilder#MAX_LEAF} of them. Subtrees above
+ * {@value BvhBuilder#PARALLEL_MIN} entries are built in parallel on the common fork-join pool, each task
  * taking node slots from a shared counter in blocks (so a few slots at the ends of blocks stay
  * unused).
  *
@@ -73,15 +71,6 @@ import raytracer.geometry.Watertight;
  */
 public final class Bvh implements Intersector, Composite {
 
-    static final int BINS = 16;
-    static final int MAX_LEAF = 8;
-    /** Cost of visiting a node (two box tests), relative to one primitive test; chosen by measurement. */
-    private static final double TRAVERSAL_COST = 2;
-    /** Nodes of more entries than this choose their split on a sample of {@value #SAMPLES} entries. */
-    private static final int SAMPLE_ABOVE = 1 << 15;
-    private static final int SAMPLES = 1 << 13;
-    /** Subtrees larger than this are built as separate fork-join tasks. */
-    private static final int PARALLEL_MIN = 4096;
     private static final double GAMMA3 = 3 * 0x1p-53 / (1 - 3 * 0x1p-53);
     private static final double FAR_SCALE = 1 + 2 * GAMMA3;
 
@@ -139,10 +128,15 @@ public final class Bvh implements Intersector, Composite {
 
     /** Builds the hierarchy over {@code shapes} (indices of hits are positions in this list). */
     public static Bvh build(List<? extends Shape> shapes) {
-        return new Bvh(shapes);
+        return new Bvh(shapes, true);
     }
 
-    private Bvh(List<? extends Shape> list) {
+    /** The same hierarchy, built on the calling thread alone (for tests: the parallel build must answer alike). */
+    static Bvh buildSequentially(List<? extends Shape> shapes) {
+        return new Bvh(shapes, false);
+    }
+
+    private Bvh(List<? extends Shape> list, boolean parallel) {
         long t0 = System.nanoTime();
         this.shapes = list.toArray(new Shape[0]);
         this.meshes = new TriangleMesh[shapes.length];
@@ -197,11 +191,8 @@ public final class Bvh implements Intersector, Composite {
         }
         fillEntries(firstEntry, isUnbounded, eShape, ePrim, rec);
 
-        Builder b = new Builder(rec, n);
-        if (n > 0) {
-            b.run();
-        }
-        this.nodeCount = n > 0 ? b.nodes.get() : 0;
+        BvhBuilder b = new BvhBuilder(rec, n, parallel);
+        this.nodeCount = b.run();
         this.nodes = java.util.Arrays.copyOf(b.node, NODE * nodeCount);
         this.entryShape = new int[n];
         this.entryPrimitive = new int[n];
@@ -213,7 +204,7 @@ public final class Bvh implements Intersector, Composite {
                 orderEntry(i, rec, eShape, ePrim);
             }
         });
-        this.depth = b.maxDepth.get();
+        this.depth = b.depth();
         this.buildNanos = System.nanoTime() - t0;
     }
 
@@ -234,11 +225,9 @@ public final class Bvh implements Intersector, Composite {
     }
 
     /** Floats per build record: min x, y, z, max x, y, z, entry index (as float bits), padding. */
-    private static final int STRIDE = 8;
-    /** Sibling pairs a build task reserves at a time (a shared counter per pair would be contended). */
-    private static final int PAIRS_PER_BLOCK = 32;
+    private static final int STRIDE = BvhBuilder.STRIDE;
     /** Floats per node. */
-    private static final int NODE = 8;
+    private static final int NODE = BvhBuilder.NODE;
 
     private void fillEntries(int[] firstEntry, boolean[] isUnbounded, int[] eShape, int[] ePrim, float[] rec) {
         // Chunks of entries, filled in parallel; the work of one entry is a method of its own so
@@ -292,398 +281,19 @@ public final class Bvh implements Intersector, Composite {
     /** The largest float not above {@code v}. */
     static float down(double v) {
         float f = (float) v;
-        return f > v ? Math.nextDown(f) : f;
+        // When the conversion rounded up, the next float down: one step of the bits toward -inf
+        // (f is then neither NaN nor -inf, and not +0: a negative v rounds to -0 at most). No
+        // branch: the rounding goes either way as often, which a branch would mispredict.
+        int b = Float.floatToRawIntBits(f);
+        return Float.intBitsToFloat(b - (f > v ? (b >> 31) | 1 : 0));
     }
 
     /** The smallest float not below {@code v}. */
     static float up(double v) {
         float f = (float) v;
-        return f < v ? Math.nextUp(f) : f;
-    }
-
-    // ---------------------------------------------------------------- build
-
-    /**
-     * The top-down binned SAH build. The records of the entries are moved as they are partitioned,
-     * so that every pass over a node's entries reads memory in order. Writes into shared arrays
-     * from several tasks: each node is written by the one task that owns it.
-     */
-    private static final class Builder {
-        final float[] rec;
-        final float[] node;
-        final AtomicInteger nodes = new AtomicInteger(1);
-        final AtomicInteger maxDepth = new AtomicInteger();
-        final int n;
-
-        Builder(float[] rec, int n) {
-            this.rec = rec;
-            this.n = n;
-            // A tree of n leaves has 2n - 1 nodes; each task may leave part of its last block unused.
-            int capacity = Math.max(1, 2 * n - 1) + 2 * PAIRS_PER_BLOCK * (n / PARALLEL_MIN + 2);
-            this.node = new float[NODE * capacity];
-        }
-
-        void run() {
-            float[] b = new float[12];
-            initBounds(b);
-            for (int i = 0; i < n; i++) {
-                grow(b, i);
-            }
-            System.arraycopy(b, 0, node, 0, 6);
-            Task root = new Task(this, 0, 0, n, b, 1);
-            // Run by this thread, which builds one side of each split while the common pool takes
-            // the forked other sides.
-            root.invoke();
-        }
-
-        static void initBounds(float[] b) {
-            for (int d = 0; d < 3; d++) {
-                b[d] = Float.POSITIVE_INFINITY;
-                b[3 + d] = Float.NEGATIVE_INFINITY;
-                b[6 + d] = Float.POSITIVE_INFINITY;
-                b[9 + d] = Float.NEGATIVE_INFINITY;
-            }
-        }
-
-        /**
-         * Grows box {@code b[0..5]} and centroid box {@code b[6..11]} by record {@code i}. Centroids
-         * are kept doubled ({@code min + max}), which orders and bins them the same way.
-         */
-        void grow(float[] b, int i) {
-            int k = STRIDE * i;
-            float[] r = rec;
-            for (int d = 0; d < 3; d++) {
-                float l = r[k + d], h = r[k + 3 + d], c = l + h;
-                b[d] = l < b[d] ? l : b[d];
-                b[3 + d] = h > b[3 + d] ? h : b[3 + d];
-                b[6 + d] = c < b[6 + d] ? c : b[6 + d];
-                b[9 + d] = c > b[9 + d] ? c : b[9 + d];
-            }
-        }
-
-        /** Splits {@code [start, end)} at its middle, with the boxes of each half; returns the middle. */
-        int halve(int start, int end, float[] left, float[] right) {
-            int mid = start + (end - start) / 2;
-            initBounds(left);
-            initBounds(right);
-            for (int i = start; i < mid; i++) {
-                grow(left, i);
-            }
-            for (int i = mid; i < end; i++) {
-                grow(right, i);
-            }
-            return mid;
-        }
-
-        void leaf(int node, int start, int end, int depth) {
-            this.node[NODE * node + 6] = Float.intBitsToFloat(start);
-            this.node[NODE * node + 7] = Float.intBitsToFloat(end - start);
-            if (depth > maxDepth.get()) {
-                maxDepth.accumulateAndGet(depth, Math::max);
-            }
-        }
-
-        /**
-         * Builds the subtree of {@code node} over records {@code [start, end)}, whose box and
-         * centroid box are {@code bounds}; forks the larger subtrees into {@code forked}.
-         */
-        void build(int node, int start, int end, float[] bounds, int depth, Scratch s, List<Task> forked) {
-            while (true) {
-                int size = end - start;
-                if (size <= 1) {
-                    leaf(node, start, end, depth);
-                    return;
-                }
-                int axis = 0;
-                float ext = bounds[9] - bounds[6];
-                for (int d = 1; d < 3; d++) {
-                    float e = bounds[9 + d] - bounds[6 + d];
-                    if (e > ext) {
-                        ext = e;
-                        axis = d;
-                    }
-                }
-                int mid;
-                float[] left = new float[12], right = new float[12];
-                if (!(ext > 0)) {
-                    // Every centroid in one point: no plane separates them.
-                    if (size <= MAX_LEAF) {
-                        leaf(node, start, end, depth);
-                        return;
-                    }
-                    mid = halve(start, end, left, right);
-                } else {
-                    mid = split(start, end, bounds, axis, ext, left, right, s);
-                    if (mid < 0 && size <= MAX_LEAF) {
-                        leaf(node, start, end, depth);
-                        return;
-                    }
-                    if (mid < 0) { // no split found among the bins (rounding): halve the range
-                        mid = halve(start, end, left, right);
-                    }
-                }
-                int c = s.pair(this);
-                this.node[NODE * node + 6] = Float.intBitsToFloat(c);
-                this.node[NODE * node + 7] = 0;
-                System.arraycopy(left, 0, this.node, NODE * c, 6);
-                System.arraycopy(right, 0, this.node, NODE * (c + 1), 6);
-                // Continue with the larger side here; fork or recurse into the smaller one.
-                boolean leftLarger = mid - start >= end - mid;
-                int oStart = leftLarger ? mid : start, oEnd = leftLarger ? end : mid;
-                int oNode = leftLarger ? c + 1 : c;
-                float[] oBounds = leftLarger ? right : left;
-                if (oEnd - oStart >= PARALLEL_MIN) {
-                    Task t = new Task(this, oNode, oStart, oEnd, oBounds, depth + 1);
-                    t.fork();
-                    forked.add(t);
-                } else {
-                    build(oNode, oStart, oEnd, oBounds, depth + 1, s, forked);
-                }
-                node = leftLarger ? c : c + 1;
-                start = leftLarger ? start : mid;
-                end = leftLarger ? mid : end;
-                bounds = leftLarger ? left : right;
-                depth++;
-            }
-        }
-
-        /**
-         * Bins the centroids of records {@code [start, end)} along {@code axis}, picks the cheapest
-         * split by the SAH, partitions the records around it and returns the first of the right
-         * side, with the bounds of both sides in {@code left} and {@code right}; or returns -1 when
-         * a leaf is cheaper.
-         */
-        int split(int start, int end, float[] bounds, int axis, float ext, float[] left, float[] right, Scratch s) {
-            int size = end - start;
-            int nb = size < BINS / 2 ? 2 * size : BINS;
-            float cmin = bounds[6 + axis];
-            float scale = nb * (1 - 0x1p-20f) / ext;
-            int[] binCount = s.binCount;
-            float[] bin = s.bin;
-            for (int j = 0; j < nb; j++) {
-                binCount[j] = 0;
-                int o = 12 * j;
-                for (int d = 0; d < 3; d++) {
-                    bin[o + d] = Float.POSITIVE_INFINITY;
-                    bin[o + 3 + d] = Float.NEGATIVE_INFINITY;
-                    bin[o + 6 + d] = Float.POSITIVE_INFINITY;
-                    bin[o + 9 + d] = Float.NEGATIVE_INFINITY;
-                }
-            }
-            // A large node is binned on an even sample of its entries: the plane the SAH picks
-            // hardly changes, and the one full pass left is the partition, which computes the
-            // exact bounds of both sides itself.
-            boolean sampled = size > SAMPLE_ABOVE;
-            int step = sampled ? size / SAMPLES : 1;
-            int binned = binEntries(start, end, step, axis, cmin, scale, nb, binCount, bin);
-            // Sweep from the right: count times area of bins j..nb-1.
-            double[] rightCost = s.rightCost;
-            float[] acc = s.acc;
-            initBounds(acc);
-            int cnt = 0;
-            for (int j = nb - 1; j > 0; j--) {
-                mergeBox(acc, bin, 12 * j);
-                cnt += binCount[j];
-                rightCost[j] = cnt == 0 ? 0 : cnt * area(acc);
-            }
-            initBounds(acc);
-            cnt = 0;
-            double best = Double.POSITIVE_INFINITY;
-            int bestSplit = -1;
-            for (int j = 1; j < nb; j++) {
-                mergeBox(acc, bin, 12 * (j - 1));
-                cnt += binCount[j - 1];
-                if (cnt == 0 || cnt == binned) {
-                    continue;
-                }
-                double cost = cnt * area(acc) + rightCost[j];
-                if (cost < best) {
-                    best = cost;
-                    bestSplit = j;
-                }
-            }
-            if (bestSplit < 0) {
-                return -1;
-            }
-            double splitCost = TRAVERSAL_COST + best / area(bounds);
-            if (size <= MAX_LEAF && splitCost >= size) {
-                return -1;
-            }
-            initBounds(left);
-            initBounds(right);
-            if (sampled) {
-                return partitionWithBounds(start, end, axis, cmin, scale, nb, bestSplit, left, right);
-            }
-            for (int j = 0; j < nb; j++) {
-                mergeBox(j < bestSplit ? left : right, bin, 12 * j);
-            }
-            // A side's doubled centroids (min + max) lie within twice its box: bounds for choosing
-            // the next axis and binning range, a little looser than the exact centroid bounds.
-            for (int d = 0; d < 3; d++) {
-                left[6 + d] = 2 * left[d];
-                left[9 + d] = 2 * left[3 + d];
-                right[6 + d] = 2 * right[d];
-                right[9 + d] = 2 * right[3 + d];
-            }
-            return partition(start, end, axis, cmin, scale, nb, bestSplit);
-        }
-
-        // The loops over a node's records are methods of their own: the JIT compiles a long
-        // running loop on the spot (on-stack replacement) together with the whole method around
-        // it, so small methods keep those compilations small.
-
-        /** Adds every {@code step}-th record of {@code [start, end)} to its bin; returns how many. */
-        private int binEntries(int start, int end, int step, int axis, float cmin, float scale, int nb,
-                               int[] binCount, float[] bin) {
-            int binned = 0;
-            for (int i = start; i < end; i += step) {
-                addToBin(i, axis, cmin, scale, nb, binCount, bin);
-                binned++;
-            }
-            return binned;
-        }
-
-        /** Partitions records {@code [start, end)} by bin, swapping whole records; returns the first of the right side. */
-        private int partition(int start, int end, int axis, float cmin, float scale, int nb, int split) {
-            float[] r = rec;
-            int i = start, k = end - 1;
-            while (true) {
-                while (i <= k && binOf(r[STRIDE * i + axis] + r[STRIDE * i + 3 + axis], cmin, scale, nb) < split) {
-                    i++;
-                }
-                while (i <= k && binOf(r[STRIDE * k + axis] + r[STRIDE * k + 3 + axis], cmin, scale, nb) >= split) {
-                    k--;
-                }
-                if (i >= k) {
-                    return i;
-                }
-                swap(i, k);
-                i++;
-                k--;
-            }
-        }
-
-        private void swap(int i, int k) {
-            float[] r = rec;
-            int a = STRIDE * i, b = STRIDE * k;
-            for (int q = 0; q < STRIDE; q++) {
-                float t = r[a + q];
-                r[a + q] = r[b + q];
-                r[b + q] = t;
-            }
-        }
-
-        /**
-         * Partitions records {@code [start, end)} around bin {@code split}, growing {@code left} and
-         * {@code right} by every record that goes to each side; returns the first of the right side.
-         */
-        private int partitionWithBounds(int start, int end, int axis, float cmin, float scale, int nb, int split,
-                                        float[] left, float[] right) {
-            float[] r = rec;
-            int i = start, k = end - 1;
-            while (true) {
-                while (i <= k && binOf(r[STRIDE * i + axis] + r[STRIDE * i + 3 + axis], cmin, scale, nb) < split) {
-                    grow(left, i);
-                    i++;
-                }
-                while (i <= k && binOf(r[STRIDE * k + axis] + r[STRIDE * k + 3 + axis], cmin, scale, nb) >= split) {
-                    grow(right, k);
-                    k--;
-                }
-                if (i >= k) {
-                    return i;
-                }
-                swap(i, k);
-                grow(left, i);
-                grow(right, k);
-                i++;
-                k--;
-            }
-        }
-
-        /**
-         * Adds record {@code i} to its bin: count and box. A method of its own so that
-         * it is compiled early: the first nodes, the largest, would otherwise run interpreted.
-         */
-        private void addToBin(int i, int axis, float cmin, float scale, int nb, int[] binCount, float[] bin) {
-            float[] r = rec;
-            int k = STRIDE * i;
-            int j = binOf(r[k + axis] + r[k + 3 + axis], cmin, scale, nb);
-            binCount[j]++;
-            int o = 12 * j;
-            // The box only: six updates rather than twelve (centroid bounds are derived from it).
-            for (int d = 0; d < 3; d++) {
-                float l = r[k + d], h = r[k + 3 + d];
-                bin[o + d] = l < bin[o + d] ? l : bin[o + d];
-                bin[o + 3 + d] = h > bin[o + 3 + d] ? h : bin[o + 3 + d];
-            }
-        }
-
-        private static int binOf(float c, float cmin, float scale, int nb) {
-            int j = (int) ((c - cmin) * scale);
-            return j < 0 ? 0 : j >= nb ? nb - 1 : j;
-        }
-
-        /** Grows box {@code acc[0..5]} by that of bin {@code bin[o..o+5]} (no NaN occurs in boxes). */
-        private static void mergeBox(float[] acc, float[] bin, int o) {
-            for (int d = 0; d < 3; d++) {
-                float l = bin[o + d], h = bin[o + 3 + d];
-                acc[d] = l < acc[d] ? l : acc[d];
-                acc[3 + d] = h > acc[3 + d] ? h : acc[3 + d];
-            }
-        }
-
-        private static double area(float[] b) {
-            double x = (double) b[3] - b[0], y = (double) b[4] - b[1], z = (double) b[5] - b[2];
-            return x * y + y * z + z * x;
-        }
-    }
-
-    /** Per-task working arrays of the binning, reused from node to node. */
-    private static final class Scratch {
-        /** Node slots reserved by this task and not used yet, taken from the shared counter in blocks. */
-        int next, limit;
-
-        /** The index of a fresh pair of sibling slots. */
-        int pair(Builder b) {
-            if (next == limit) {
-                next = b.nodes.getAndAdd(2 * PAIRS_PER_BLOCK);
-                limit = next + 2 * PAIRS_PER_BLOCK;
-            }
-            int c = next;
-            next += 2;
-            return c;
-        }
-
-        final int[] binCount = new int[BINS];
-        final float[] bin = new float[12 * BINS];
-        final double[] rightCost = new double[BINS];
-        final float[] acc = new float[12];
-    }
-
-    /** One subtree built as a fork-join task; it joins the subtrees it forks itself. */
-    private static final class Task extends RecursiveAction {
-        private final Builder b;
-        private final int node, start, end, depth;
-        private final float[] bounds;
-
-        Task(Builder b, int node, int start, int end, float[] bounds, int depth) {
-            this.b = b;
-            this.node = node;
-            this.start = start;
-            this.end = end;
-            this.bounds = bounds;
-            this.depth = depth;
-        }
-
-        @Override
-        protected void compute() {
-            List<Task> forked = new ArrayList<>();
-            b.build(node, start, end, bounds, depth, new Scratch(), forked);
-            for (int i = forked.size() - 1; i >= 0; i--) {
-                forked.get(i).join();
-            }
-        }
+        // The mirror image: f is not NaN, +inf or -0 when it lies below v.
+        int b = Float.floatToRawIntBits(f);
+        return Float.intBitsToFloat(b + (f < v ? (b >> 31) | 1 : 0));
     }
 
     // ---------------------------------------------------------------- traversal
