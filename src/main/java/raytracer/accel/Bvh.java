@@ -180,16 +180,15 @@ public final class Bvh implements Intersector, Composite {
         firstEntry[shapes.length] = total;
         this.unbounded = unb.stream().mapToInt(Integer::intValue).toArray();
 
-        // Entries: (shape, primitive), and for the build one record of STRIDE floats each: the
-        // box rounded outward to float, and the entry's index.
+        // Entries: for the build one record of STRIDE floats each: the box rounded outward to
+        // float, then the shape and the primitive (as float bits), which the build moves with it.
         int n = total;
-        int[] eShape = new int[n], ePrim = new int[n];
         float[] rec = new float[STRIDE * n];
         boolean[] isUnbounded = new boolean[shapes.length];
         for (int s : unbounded) {
             isUnbounded[s] = true;
         }
-        fillEntries(firstEntry, isUnbounded, eShape, ePrim, rec);
+        fillEntries(firstEntry, isUnbounded, rec);
 
         BvhBuilder b = new BvhBuilder(rec, n, parallel);
         this.nodeCount = b.run();
@@ -201,7 +200,7 @@ public final class Bvh implements Intersector, Composite {
         java.util.stream.IntStream range = java.util.stream.IntStream.range(0, chunks);
         (chunks > 1 ? range.parallel() : range).forEach(c -> {
             for (int i = c * FILL_CHUNK; i < Math.min(n, (c + 1) * FILL_CHUNK); i++) {
-                orderEntry(i, rec, eShape, ePrim);
+                orderEntry(i, rec);
             }
         });
         this.depth = b.depth();
@@ -214,9 +213,8 @@ public final class Bvh implements Intersector, Composite {
     }
 
     /** Puts the entry of build record {@code i} at leaf position {@code i}. */
-    private void orderEntry(int i, float[] rec, int[] eShape, int[] ePrim) {
-        int e = Float.floatToRawIntBits(rec[STRIDE * i + 6]);
-        int s = eShape[e], p = ePrim[e];
+    private void orderEntry(int i, float[] rec) {
+        int s = Float.floatToRawIntBits(rec[STRIDE * i + 6]), p = Float.floatToRawIntBits(rec[STRIDE * i + 7]);
         entryShape[i] = s;
         entryPrimitive[i] = p;
         if (meshes[s] != null) {
@@ -224,12 +222,12 @@ public final class Bvh implements Intersector, Composite {
         }
     }
 
-    /** Floats per build record: min x, y, z, max x, y, z, entry index (as float bits), padding. */
+    /** Floats per build record: min x, y, z, max x, y, z, shape and primitive (as float bits). */
     private static final int STRIDE = BvhBuilder.STRIDE;
     /** Floats per node. */
     private static final int NODE = BvhBuilder.NODE;
 
-    private void fillEntries(int[] firstEntry, boolean[] isUnbounded, int[] eShape, int[] ePrim, float[] rec) {
+    private void fillEntries(int[] firstEntry, boolean[] isUnbounded, float[] rec) {
         // Chunks of entries, filled in parallel; the work of one entry is a method of its own so
         // that it is compiled after a few hundred calls rather than interpreted for a whole chunk.
         List<int[]> chunks = new ArrayList<>();
@@ -245,16 +243,14 @@ public final class Bvh implements Intersector, Composite {
         (chunks.size() > 1 ? chunks.parallelStream() : chunks.stream()).forEach(c -> {
             double[] bb = new double[6];
             for (int p = c[2]; p < c[3]; p++) {
-                fillEntry(c[0], c[1] + p, p, eShape, ePrim, rec, bb);
+                fillEntry(c[0], c[1] + p, p, rec, bb);
             }
         });
     }
 
     private static final int FILL_CHUNK = 8192;
 
-    private void fillEntry(int shapeIndex, int e, int p, int[] eShape, int[] ePrim, float[] rec, double[] bb) {
-        eShape[e] = shapeIndex;
-        ePrim[e] = p;
+    private void fillEntry(int shapeIndex, int e, int p, float[] rec, double[] bb) {
         TriangleMesh mesh = meshes[shapeIndex];
         if (mesh != null) {
             mesh.bounds(p, bb, 0);
@@ -275,7 +271,8 @@ public final class Bvh implements Intersector, Composite {
             rec[o + d] = down(bb[d]);
             rec[o + 3 + d] = up(bb[3 + d]);
         }
-        rec[o + 6] = Float.intBitsToFloat(e);
+        rec[o + 6] = Float.intBitsToFloat(shapeIndex);
+        rec[o + 7] = Float.intBitsToFloat(p);
     }
 
     /** The largest float not above {@code v}. */

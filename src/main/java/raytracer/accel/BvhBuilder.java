@@ -7,8 +7,8 @@ import java.util.concurrent.atomic.AtomicInteger;
 
 /**
  * The top-down binned SAH build of a {@link Bvh}'s tree over build records: per entry
- * {@value #STRIDE} floats, its box rounded outward to float (min x, y, z, max x, y, z) and its
- * entry index as float bits. The records are moved as they are partitioned, so that every pass
+ * {@value #STRIDE} floats, its box rounded outward to float (min x, y, z, max x, y, z) and two
+ * more (the entry's shape and primitive, as float bits, which the build only moves). The records are moved as they are partitioned, so that every pass
  * over a node's entries reads memory in order; after the build record {@code i} is the entry at
  * leaf position {@code i}.
  *
@@ -49,7 +49,7 @@ final class BvhBuilder {
     static final int PARALLEL_MIN = 4096;
     /** Nodes larger than this are partitioned by two threads. */
     static final int PARALLEL_SPLIT_MIN = 1 << 18;
-    /** Floats per build record: min x, y, z, max x, y, z, entry index (as float bits), padding. */
+    /** Floats per build record: min x, y, z, max x, y, z, then two the caller's (moved with the record). */
     static final int STRIDE = 8;
     /** Floats per node: the box, then first child or entry and entry count as int bits. */
     static final int NODE = 8;
@@ -83,8 +83,17 @@ final class BvhBuilder {
         Info root = new Info();
         float[] b = root.bounds;
         initBounds(b);
-        for (int i = 0; i < n; i++) {
-            grow(b, i);
+        int parts = n >= 2 * PCHUNK && parallelMin < Integer.MAX_VALUE ? 4 : 1;
+        float[][] part = new float[parts][12];
+        java.util.stream.IntStream range = java.util.stream.IntStream.range(0, parts);
+        (parts > 1 ? range.parallel() : range).forEach(q -> {
+            initBounds(part[q]);
+            for (int i = (int) ((long) n * q / parts), e = (int) ((long) n * (q + 1) / parts); i < e; i++) {
+                grow(part[q], i);
+            }
+        });
+        for (float[] p : part) {
+            mergeBounds(b, p);
         }
         System.arraycopy(b, 0, node, 0, 6);
         // Run by this thread, which builds one side of each split while the common pool takes
@@ -208,10 +217,10 @@ final class BvhBuilder {
         float[] r = rec;
         for (int d = 0; d < 3; d++) {
             float l = r[k + d], h = r[k + 3 + d], c = l + h;
-            b[d] = l < b[d] ? l : b[d];
-            b[3 + d] = h > b[3 + d] ? h : b[3 + d];
-            b[6 + d] = c < b[6 + d] ? c : b[6 + d];
-            b[9 + d] = c > b[9 + d] ? c : b[9 + d];
+            b[d] = Math.min(l, b[d]);
+            b[3 + d] = Math.max(h, b[3 + d]);
+            b[6 + d] = Math.min(c, b[6 + d]);
+            b[9 + d] = Math.max(c, b[9 + d]);
         }
     }
 
@@ -355,22 +364,28 @@ final class BvhBuilder {
         float[] acc = s.acc;
         clearBox(acc);
         int cnt = 0;
+        double rc = 0;
         for (int j = nb - 1; j > 0; j--) {
+            // An empty bin leaves box and count, so the cost, as they were.
             if (count[j] != 0) {
                 mergeBox(acc, bin, 6 * j);
                 cnt += count[j];
+                rc = cnt * area(acc);
             }
-            rightCost[j] = cnt == 0 ? 0 : cnt * area(acc);
+            rightCost[j] = rc;
         }
         clearBox(acc);
         cnt = 0;
         double best = Double.POSITIVE_INFINITY;
         int bestSplit = -1;
         for (int j = 1; j < nb; j++) {
-            if (count[j - 1] != 0) {
-                mergeBox(acc, bin, 6 * (j - 1));
-                cnt += count[j - 1];
+            // Behind an empty bin the split costs what the one before it cost: it cannot be
+            // cheaper (nor, when that one was skipped, be allowed).
+            if (count[j - 1] == 0) {
+                continue;
             }
+            mergeBox(acc, bin, 6 * (j - 1));
+            cnt += count[j - 1];
             if (cnt == 0 || cnt == binned) {
                 continue;
             }
