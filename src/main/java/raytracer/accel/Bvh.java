@@ -128,15 +128,20 @@ public final class Bvh implements Intersector, Composite {
 
     /** Builds the hierarchy over {@code shapes} (indices of hits are positions in this list). */
     public static Bvh build(List<? extends Shape> shapes) {
-        return new Bvh(shapes, true);
+        return new Bvh(shapes, BvhBuilder.PARALLEL_MIN, BvhBuilder.PARALLEL_SPLIT_MIN);
     }
 
-    /** The same hierarchy, built on the calling thread alone (for tests: the parallel build must answer alike). */
-    static Bvh buildSequentially(List<? extends Shape> shapes) {
-        return new Bvh(shapes, false);
+    /**
+     * The hierarchy built with other thresholds of the parallel build (for tests): subtrees of at
+     * least {@code parallelMin} entries are forked, nodes of more than {@code parallelSplitMin}
+     * (that are binned on a sample) are partitioned by two threads; {@code Integer.MAX_VALUE} for
+     * both builds the tree on the calling thread alone.
+     */
+    static Bvh build(List<? extends Shape> shapes, int parallelMin, int parallelSplitMin) {
+        return new Bvh(shapes, parallelMin, parallelSplitMin);
     }
 
-    private Bvh(List<? extends Shape> list, boolean parallel) {
+    private Bvh(List<? extends Shape> list, int parallelMin, int parallelSplitMin) {
         long t0 = System.nanoTime();
         this.shapes = list.toArray(new Shape[0]);
         this.meshes = new TriangleMesh[shapes.length];
@@ -190,7 +195,7 @@ public final class Bvh implements Intersector, Composite {
         }
         fillEntries(firstEntry, isUnbounded, rec);
 
-        BvhBuilder b = new BvhBuilder(rec, n, parallel);
+        BvhBuilder b = new BvhBuilder(rec, n, parallelMin, parallelSplitMin);
         this.nodeCount = b.run();
         this.nodes = java.util.Arrays.copyOf(b.node, NODE * nodeCount);
         this.entryShape = new int[n];
@@ -506,6 +511,21 @@ public final class Bvh implements Intersector, Composite {
     /** Number of node slots used, interior nodes and leaves (and the few left unused at the ends of blocks). */
     public int nodeCount() {
         return nodeCount;
+    }
+
+    /** The node array (for tests, which must not change it): see {@link #nodes}. */
+    float[] nodeArray() {
+        return nodes;
+    }
+
+    /** The shape of the entry at each leaf position (for tests, which must not change it). */
+    int[] entryShapes() {
+        return entryShape;
+    }
+
+    /** The primitive of the entry at each leaf position (for tests, which must not change it). */
+    int[] entryPrimitives() {
+        return entryPrimitive;
     }
 
     /** Number of (shape, primitive) entries in the leaves. */

@@ -61,15 +61,20 @@ final class BvhBuilder {
     final AtomicInteger nodes = new AtomicInteger(1);
     final AtomicInteger maxDepth = new AtomicInteger();
     final int n;
-    /** Subtrees of more entries than this are forked; {@code Integer.MAX_VALUE} builds on the calling thread alone. */
+    /** Subtrees of at least this many entries are forked; {@code Integer.MAX_VALUE} builds on the calling thread alone. */
     final int parallelMin;
     final int parallelSplitMin;
 
-    BvhBuilder(float[] rec, int n, boolean parallel) {
+    /**
+     * A builder over the first {@code n} records of {@code rec}: subtrees of at least
+     * {@code parallelMin} records are forked, sampled nodes of more than {@code parallelSplitMin}
+     * are partitioned by two threads ({@code Integer.MAX_VALUE}: neither).
+     */
+    BvhBuilder(float[] rec, int n, int parallelMin, int parallelSplitMin) {
         this.rec = rec;
         this.n = n;
-        this.parallelMin = parallel ? PARALLEL_MIN : Integer.MAX_VALUE;
-        this.parallelSplitMin = parallel ? PARALLEL_SPLIT_MIN : Integer.MAX_VALUE;
+        this.parallelMin = parallelMin;
+        this.parallelSplitMin = parallelSplitMin;
         // A tree of n leaves has 2n - 1 nodes; each task may leave part of its last block unused.
         int capacity = Math.max(1, 2 * n - 1) + 2 * PAIRS_PER_BLOCK * (n / PARALLEL_MIN + 2);
         this.node = new float[NODE * capacity];
@@ -83,7 +88,7 @@ final class BvhBuilder {
         Info root = new Info();
         float[] b = root.bounds;
         initBounds(b);
-        int parts = n >= 2 * PCHUNK && parallelMin < Integer.MAX_VALUE ? 4 : 1;
+        int parts = n >= 2 * PCHUNK && parallelSplitMin < Integer.MAX_VALUE ? 4 : 1;
         float[][] part = new float[parts][12];
         java.util.stream.IntStream range = java.util.stream.IntStream.range(0, parts);
         (parts > 1 ? range.parallel() : range).forEach(q -> {
@@ -527,7 +532,7 @@ final class BvhBuilder {
      * Partitions records {@code [start, end)} around bin {@code split}, growing {@code left} and
      * {@code right} by every record that goes to each side; returns the first of the right side.
      */
-    private int partitionWithBounds(int start, int end, int axis, float cmin, float scale, int nb, int split,
+    int partitionWithBounds(int start, int end, int axis, float cmin, float scale, int nb, int split,
                                     float[] left, float[] right) {
         float[] r = rec;
         int i = start, k = end - 1;
@@ -562,7 +567,7 @@ final class BvhBuilder {
      * pass: the out-of-place pairs, split in two halves by their number, each thread swapping its
      * half and growing the boxes of both sides by the records of its range of chunks.
      */
-    private int parallelPartition(int start, int end, int axis, float cmin, float scale, int nb, int split,
+    int parallelPartition(int start, int end, int axis, float cmin, float scale, int nb, int split,
                                   float[] left, float[] right) {
         int size = end - start;
         int chunks = (size + PCHUNK - 1) / PCHUNK;
