@@ -133,8 +133,8 @@ public final class Bvh implements Intersector, Composite {
 
     /**
      * The hierarchy built with other thresholds of the parallel build (for tests): subtrees of at
-     * least {@code parallelMin} entries are forked, nodes of more than {@code parallelSplitMin}
-     * (that are binned on a sample) are partitioned by two threads; {@code Integer.MAX_VALUE} for
+     * least {@code parallelMin} entries are forked, a root of more than {@code parallelSplitMin}
+     * (binned on a sample) is partitioned by two threads; {@code Integer.MAX_VALUE} for
      * both builds the tree on the calling thread alone.
      */
     static Bvh build(List<? extends Shape> shapes, int parallelMin, int parallelSplitMin) {

@@ -27,7 +27,7 @@ import java.util.concurrent.atomic.AtomicInteger;
  * in which records are added: the tree is the one that binning each node separately gives.
  *
  * <h2>Threads</h2>
- * The largest nodes (more than {@value #PARALLEL_SPLIT_MIN} entries) are partitioned by both
+ * The root, when it has more than {@value #PARALLEL_SPLIT_MIN} entries, is partitioned by both
  * cores together (see {@link #parallelPartition}); subtrees of more than
  * {@value #PARALLEL_MIN} entries are fork-join tasks on the common pool. Each task takes node
  * slots from a shared counter in blocks, so a few slots at the ends of blocks stay unused. Writes
@@ -47,7 +47,7 @@ final class BvhBuilder {
     static final int SAMPLES = 1 << 13;
     /** Subtrees larger than this are built as separate fork-join tasks. */
     static final int PARALLEL_MIN = 4096;
-    /** Nodes larger than this are partitioned by two threads. */
+    /** A root larger than this is partitioned by two threads. */
     static final int PARALLEL_SPLIT_MIN = 1 << 18;
     /** Floats per build record: min x, y, z, max x, y, z, then two the caller's (moved with the record). */
     static final int STRIDE = 8;
@@ -67,8 +67,8 @@ final class BvhBuilder {
 
     /**
      * A builder over the first {@code n} records of {@code rec}: subtrees of at least
-     * {@code parallelMin} records are forked, sampled nodes of more than {@code parallelSplitMin}
-     * are partitioned by two threads ({@code Integer.MAX_VALUE}: neither).
+     * {@code parallelMin} records are forked, a sampled root of more than {@code parallelSplitMin}
+     * is partitioned by two threads ({@code Integer.MAX_VALUE}: neither).
      */
     BvhBuilder(float[] rec, int n, int parallelMin, int parallelSplitMin) {
         this.rec = rec;
@@ -412,7 +412,9 @@ final class BvhBuilder {
         initBounds(rb);
         if (sampled) {
             left.binned = right.binned = false;
-            if (size > parallelSplitMin) {
+            // Only the root: below it both threads have a subtree of their own, and the
+            // two-thread partition makes more passes over the records than one thread's.
+            if (size > parallelSplitMin && size == n) {
                 return parallelPartition(start, end, axis, cmin, scale, nb, bestSplit, lb, rb);
             }
             return partitionWithBounds(start, end, axis, cmin, scale, nb, bestSplit, lb, rb);
