@@ -31,13 +31,15 @@ import raytracer.geometry.Watertight;
  * its triangles in sequence (72 bytes a triangle: see docs/performance.md for what it buys).
  *
  * <h2>Build</h2>
- * Top-down, with the surface area heuristic evaluated over {@value BvhBuilder#BINS} bins of the centroids
- * along the axis where they spread most (Wald 2007); nodes of more than {@value BvhBuilder#SAMPLE_ABOVE}
- * entries choose their split on an even sample of them. A node becomes a leaf when no split is
- * cheaper than testing its entries, up to {@value BvhBuilder#MAX_LEAF} of them. Subtrees above
- * {@value BvhBuilder#PARALLEL_MIN} entries are built in parallel on the common fork-join pool, each task
- * taking node slots from a shared counter in blocks (so a few slots at the ends of blocks stay
- * unused).
+ * Three passes over the entries, each shared by both cores: their boxes (rounded outward to
+ * float) into build records; the tree over the records ({@link BvhBuilder}: top-down, with the
+ * surface area heuristic evaluated over {@value BvhBuilder#BINS} bins of the centroids along the
+ * axis where they spread most, Wald 2007; nodes of more than {@value BvhBuilder#SAMPLE_ABOVE}
+ * entries choose their split on an even sample of them; a node becomes a leaf when no split is
+ * cheaper than testing its entries, up to {@value BvhBuilder#MAX_LEAF} of them; subtrees of
+ * {@value BvhBuilder#PARALLEL_MIN} entries or more are fork-join tasks, and the root is
+ * partitioned by two threads); then the entries in leaf order, with the triangles' vertices. The
+ * tree depends only on the entries, not on the threads: the sequential build gives the same one.
  *
  * <h2>Traversal</h2>
  * At an interior node both children's boxes are tested and the nearer one (by entry distance) is
