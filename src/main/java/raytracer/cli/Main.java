@@ -39,10 +39,12 @@ public final class Main implements Callable<Integer> {
 
     public static void main(String[] args) {
         // The scene language's first use costs a fresh JVM a few hundred milliseconds of class
-        // loading and table building: done here on a second core while picocli reads the
-        // arguments (every command but --help and --version reads a scene).
-        // -Draytracer.prepare=false turns it off, to measure what it saves (docs/performance.md).
-        if (!"false".equals(System.getProperty("raytracer.prepare"))) {
+        // loading and table building: for the window, done on a second core while the window
+        // is made, so that the first scene opens sooner. Not for a command: it would parse right
+        // after, and in a process that is CPU-bound on two cores the duplicated work and its
+        // compilations slowed the render more than they sped the parse (docs/performance.md).
+        // -Draytracer.prepare=false turns it off, to measure what it saves.
+        if (opensWindow(args) && !"false".equals(System.getProperty("raytracer.prepare"))) {
             Thread language = new Thread(SceneParser::prepare, "scene-language-setup");
             language.setDaemon(true);
             language.setPriority(Thread.NORM_PRIORITY - 1);
@@ -89,8 +91,8 @@ public final class Main implements Callable<Integer> {
             case "bench" -> cl.addSubcommand(new BenchCommand());
             case "accuracy" -> cl.addSubcommand(new AccuracyCommand());
             default -> {
-                if (args.length <= 1 && !first.startsWith("-")) {
-                    return; // the window, on the scene named or the default one
+                if (opensWindow(args)) {
+                    return; // on the scene named or the default one
                 }
                 // An option, or more words than the window takes (a misspelt subcommand, for
                 // which picocli suggests the right one): all of them.
@@ -99,6 +101,15 @@ public final class Main implements Callable<Integer> {
                 cl.addSubcommand(new AccuracyCommand());
             }
         }
+    }
+
+    /** Whether {@code args} open the window: no argument, or one that is not an option or a subcommand. */
+    private static boolean opensWindow(String[] args) {
+        if (args.length == 0) {
+            return true;
+        }
+        String a = args[0];
+        return args.length == 1 && !a.startsWith("-") && !a.equals("render") && !a.equals("bench") && !a.equals("accuracy");
     }
 
     static final class Version implements CommandLine.IVersionProvider {
