@@ -16,7 +16,9 @@ import java.util.function.Consumer;
  * {@value #TARGET} bytes; the second read may allocate at most {@code 4 k} times what the first
  * did (at least {@value #PER_BYTE} bytes per byte of input), plus {@value #SLACK} bytes for the
  * parser's caches filling up. A reader quadratic in the input allocates about {@code k} times
- * more than that.
+ * more than that. When the repeated text's first read is over the bound it is read and measured
+ * once more: work done once for it (a cache filled, a fuzzer's hook met for the first time) is
+ * not counted twice, while work that grows with the input is over the bound every time.
  */
 public final class LinearWork {
 
@@ -59,10 +61,15 @@ public final class LinearWork {
         }
         read.accept(input); // classes loaded, caches warmed
         long once = allocated(read, input);
-        long repeatedWork = allocated(read, repeated);
         long bound = 4L * k * Math.max(once, PER_BYTE * input.length) + SLACK;
+        long first = allocated(read, repeated);
+        // Work done once, on the first read of the longer text only (caches filled for it, the
+        // fuzzer's hooks met on new paths), is no growth: a reader that is not linear is over
+        // the bound on the second read too.
+        long repeatedWork = first <= bound ? first : allocated(read, repeated);
         assertTrue(repeatedWork <= bound, () -> "reading " + input.length + " bytes allocated " + once
-                + " bytes, and reading them " + k + " times over allocated " + repeatedWork + " (more than " + bound
+                + " bytes, and reading them " + k + " times over allocated " + first + ", then " + repeatedWork
+                + " (more than " + bound
                 + "): work grows faster than the input; input: " + Arrays.toString(Arrays.copyOf(input, 200)));
     }
 }

@@ -91,6 +91,15 @@ class FuzzFindingsTest {
         LinearWork.assertLinear(FuzzFindingsTest::read, finding("mesh-names.bin"));
     }
 
+    /**
+     * {@code mesh} statements naming files that cannot be read, with names of invalid UTF-8
+     * (each byte a replacement character), repeated: each error is reported once.
+     */
+    @Test
+    void meshFilesThatCannotBeReadAreReportedInLinearWork() {
+        LinearWork.assertLinear(FuzzFindingsTest::read, finding("mesh-files.bin"));
+    }
+
     /** The work of reading {@code let a = 1 + 1 + ... + 1} with {@code n} operators. */
     private static long chain(int n) {
         byte[] text = ("let a = 1" + " + 1".repeat(n) + "\nsphere { center <0, 0, 0>  radius a }\n")
