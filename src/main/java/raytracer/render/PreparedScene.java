@@ -2,7 +2,6 @@ package raytracer.render;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.stream.IntStream;
 import raytracer.accel.Bvh;
 import raytracer.geometry.Composite;
 import raytracer.geometry.Hit;
@@ -60,28 +59,56 @@ public final class PreparedScene {
     final boolean seeded;
 
     public PreparedScene(Scene scene) {
-        this(scene, Bvh.orPlainList(scene.objects().stream().map(SceneObject::shape).toList()));
+        this(scene, Bvh.orPlainList(shapesOf(scene)));
+    }
+
+    private static List<Shape> shapesOf(Scene scene) {
+        List<Shape> shapes = new ArrayList<>(scene.objects().size());
+        for (SceneObject o : scene.objects()) {
+            shapes.add(o.shape());
+        }
+        return shapes;
     }
 
     /** With a given intersector over {@code scene.objects()}'s shapes, in order. */
     public PreparedScene(Scene scene, Intersector world) {
         this.scene = scene;
         this.world = world;
+        // Plain loops rather than streams: each lambda costs a fresh JVM a class made at run time,
+        // and a short render is mostly a fresh JVM (docs/performance.md, "What a short process
+        // spends on the JIT").
         List<SceneObject> objects = scene.objects();
-        this.shapes = objects.stream().map(SceneObject::shape).toArray(Shape[]::new);
-        this.composites = objects.stream().map(o -> o.shape() instanceof Composite c ? c : null)
-                .toArray(Composite[]::new);
-        this.materials = objects.stream().map(SceneObject::material).toArray(Material[]::new);
-        this.leafMaterials = objects.stream().map(o -> o.leafMaterials().isEmpty() ? null
-                : o.leafMaterials().toArray(new Material[0])).toArray(Material[][]::new);
+        int n = objects.size();
+        this.shapes = new Shape[n];
+        this.composites = new Composite[n];
+        this.materials = new Material[n];
+        this.leafMaterials = new Material[n][];
+        this.kinds = new String[n];
+        for (int i = 0; i < n; i++) {
+            SceneObject o = objects.get(i);
+            shapes[i] = o.shape();
+            composites[i] = o.shape() instanceof Composite c ? c : null;
+            materials[i] = o.material();
+            leafMaterials[i] = o.leafMaterials().isEmpty() ? null : o.leafMaterials().toArray(new Material[0]);
+            kinds[i] = o.kind();
+        }
         List<Material> every = new ArrayList<>(List.of(materials));
         for (SceneObject o : objects) {
             every.addAll(o.leafMaterials());
         }
-        this.kinds = objects.stream().map(SceneObject::kind).toArray(String[]::new);
         List<? extends Light> all = scene.lights();
-        this.lightIndex = IntStream.range(0, all.size()).filter(i -> !all.get(i).intensity().isBlack()).toArray();
-        this.lights = IntStream.of(lightIndex).mapToObj(all::get).toArray(Light[]::new);
+        int lit = 0;
+        for (Light l : all) {
+            lit += l.intensity().isBlack() ? 0 : 1;
+        }
+        this.lightIndex = new int[lit];
+        this.lights = new Light[lit];
+        for (int i = 0, k = 0; i < all.size(); i++) {
+            if (!all.get(i).intensity().isBlack()) {
+                lightIndex[k] = i;
+                lights[k++] = all.get(i);
+            }
+        }
         Rgb a = scene.ambient(), bg = scene.background();
         ar = a.r();
         ag = a.g();
