@@ -185,12 +185,8 @@ abstract sealed class AxialQuadric implements Shape permits Cylinder, Cone {
     private double query(Ray ray, int mode, double arg, Crossings out) {
         AxisFrame f = frame;
         double fx = ray.ox - f.bx, fy = ray.oy - f.by, fz = ray.oz - f.bz;
-        double ox = fx * f.ux + fy * f.uy + fz * f.uz;
-        double oy = fx * f.vx + fy * f.vy + fz * f.vz;
-        double oz = fx * f.ax + fy * f.ay + fz * f.az;
-        double dx = ray.dx * f.ux + ray.dy * f.uy + ray.dz * f.uz;
-        double dy = ray.dx * f.vx + ray.dy * f.vy + ray.dz * f.vz;
-        double dz = ray.dx * f.ax + ray.dy * f.ay + ray.dz * f.az;
+        double ox = f.u(fx, fy, fz), oy = f.v(fx, fy, fz), oz = f.a(fx, fy, fz);
+        double dx = f.u(ray.dx, ray.dy, ray.dz), dy = f.v(ray.dx, ray.dy, ray.dz), dz = f.a(ray.dx, ray.dy, ray.dz);
         return side(ox, oy, oz, dx, dy, dz, mode, arg, out);
     }
 
@@ -218,12 +214,8 @@ abstract sealed class AxialQuadric implements Shape permits Cylinder, Cone {
     public final SurfacePoint surfaceAt(Ray ray, double t, int primitive) {
         AxisFrame f = frame;
         double fx = ray.ox - f.bx, fy = ray.oy - f.by, fz = ray.oz - f.bz;
-        double ox = fx * f.ux + fy * f.uy + fz * f.uz;
-        double oy = fx * f.vx + fy * f.vy + fz * f.vz;
-        double oz = fx * f.ax + fy * f.ay + fz * f.az;
-        double dx = ray.dx * f.ux + ray.dy * f.uy + ray.dz * f.uz;
-        double dy = ray.dx * f.vx + ray.dy * f.vy + ray.dz * f.vz;
-        double dz = ray.dx * f.ax + ray.dy * f.ay + ray.dz * f.az;
+        double ox = f.u(fx, fy, fz), oy = f.v(fx, fy, fz), oz = f.a(fx, fy, fz);
+        double dx = f.u(ray.dx, ray.dy, ray.dz), dy = f.v(ray.dx, ray.dy, ray.dz), dz = f.a(ray.dx, ray.dy, ray.dz);
         int face = open ? 0 : (int) side(ox, oy, oz, dx, dy, dz, FACE, t, null);
         double x = ox + t * dx, y = oy + t * dy, z = oz + t * dz;
         double rho = Math.sqrt(x * x + y * y);

@@ -41,19 +41,20 @@ final class AxisFrame {
         return axis;
     }
 
-    /** Frame coordinates of point {@code (x, y, z)}: u, v, then axis. */
-    void pointIn(double x, double y, double z, double[] out) {
-        double fx = x - bx, fy = y - by, fz = z - bz;
-        out[0] = fx * ux + fy * uy + fz * uz;
-        out[1] = fx * vx + fy * vy + fz * vz;
-        out[2] = fx * ax + fy * ay + fz * az;
+    /**
+     * The components of vector {@code (x, y, z)} along u, v and the axis. A point is taken into
+     * the frame by these of its difference from {@code b} ({@code x - bx, y - by, z - bz}).
+     */
+    double u(double x, double y, double z) {
+        return x * ux + y * uy + z * uz;
     }
 
-    /** Frame components of direction {@code (x, y, z)}. */
-    void directionIn(double x, double y, double z, double[] out) {
-        out[0] = x * ux + y * uy + z * uz;
-        out[1] = x * vx + y * vy + z * vz;
-        out[2] = x * ax + y * ay + z * az;
+    double v(double x, double y, double z) {
+        return x * vx + y * vy + z * vz;
+    }
+
+    double a(double x, double y, double z) {
+        return x * ax + y * ay + z * az;
     }
 
     /** The world point of frame coordinates {@code (s, t, h)}. */
