@@ -2,6 +2,7 @@ package raytracer.cli;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -86,30 +87,33 @@ public final class Main implements Callable<Integer> {
      */
     private static void addSubcommands(CommandLine cl, String[] args) {
         String first = args.length > 0 ? args[0] : "";
-        switch (first) {
-            case "render" -> cl.addSubcommand(new RenderCommand());
-            case "bench" -> cl.addSubcommand(new BenchCommand());
-            case "accuracy" -> cl.addSubcommand(new AccuracyCommand());
-            default -> {
-                if (opensWindow(args)) {
-                    return; // on the scene named or the default one
-                }
-                // An option, or more words than the window takes (a misspelt subcommand, for
-                // which picocli suggests the right one): all of them.
-                cl.addSubcommand(new RenderCommand());
-                cl.addSubcommand(new BenchCommand());
-                cl.addSubcommand(new AccuracyCommand());
+        if (SUBCOMMANDS.contains(first)) {
+            cl.addSubcommand(subcommand(first));
+        } else if (!opensWindow(args)) {
+            // An option, or more words than the window takes (a misspelt subcommand, for which
+            // picocli suggests the right one): all of them.
+            for (String name : SUBCOMMANDS) {
+                cl.addSubcommand(subcommand(name));
             }
         }
     }
 
+    /** The subcommands' names, in the order the program's help lists them. */
+    private static final List<String> SUBCOMMANDS = List.of("render", "bench", "accuracy");
+
+    private static Object subcommand(String name) {
+        return switch (name) {
+            case "render" -> new RenderCommand();
+            case "bench" -> new BenchCommand();
+            case "accuracy" -> new AccuracyCommand();
+            default -> throw new IllegalArgumentException(name);
+        };
+    }
+
     /** Whether {@code args} open the window: no argument, or one that is not an option or a subcommand. */
     private static boolean opensWindow(String[] args) {
-        if (args.length == 0) {
-            return true;
-        }
-        String a = args[0];
-        return args.length == 1 && !a.startsWith("-") && !a.equals("render") && !a.equals("bench") && !a.equals("accuracy");
+        return args.length == 0
+                || args.length == 1 && !args[0].startsWith("-") && !SUBCOMMANDS.contains(args[0]);
     }
 
     static final class Version implements CommandLine.IVersionProvider {
