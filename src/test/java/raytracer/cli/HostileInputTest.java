@@ -120,7 +120,7 @@ class HostileInputTest {
                 + "1 error in /dev/zero\n", zero.err());
 
         Path fifo = dir.resolve("pipe.scene");
-        assumeTrue(mkfifo(fifo), "cannot make a named pipe here");
+        assumeTrue(raytracer.input.Fifos.make(fifo), "cannot make a named pipe here");
         // Reading the pipe would wait for a writer forever: the kind is checked before opening it.
         Run pipe = run("render", fifo.toString(), "-o", dir.resolve("out.png").toString());
         assertEquals(2, pipe.code());
@@ -131,7 +131,7 @@ class HostileInputTest {
     @Test
     void aNamedPipeAsAMeshIsRefusedWithoutReadingIt() throws Exception {
         Path fifo = dir.resolve("pipe.obj");
-        assumeTrue(mkfifo(fifo), "cannot make a named pipe here");
+        assumeTrue(raytracer.input.Fifos.make(fifo), "cannot make a named pipe here");
         Path scene = Files.writeString(dir.resolve("s.scene"), "mesh { file \"pipe.obj\" }\n");
         Run r = run("render", scene.toString(), "-o", dir.resolve("out.png").toString());
         assertEquals(2, r.code());
@@ -221,15 +221,4 @@ class HostileInputTest {
         assertEquals('6', Files.readAllBytes(out)[1]);
     }
 
-    private static boolean mkfifo(Path p) {
-        try {
-            Process mk = new ProcessBuilder("mkfifo", p.toString()).redirectErrorStream(true).start();
-            return mk.waitFor() == 0 && Files.exists(p);
-        } catch (IOException e) {
-            return false;
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            return false;
-        }
-    }
 }

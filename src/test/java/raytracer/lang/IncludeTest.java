@@ -169,18 +169,6 @@ class IncludeTest {
 
     // ------------------------------------------------------- read as the scene file is read
 
-    private static boolean mkfifo(Path p) {
-        try {
-            Process mk = new ProcessBuilder("mkfifo", p.toString()).redirectErrorStream(true).start();
-            return mk.waitFor() == 0 && Files.exists(p);
-        } catch (IOException e) {
-            return false;
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            return false;
-        }
-    }
-
     @Test
     void anIncludedFileIsCheckedAsTheSceneFileIs() throws Exception {
         // larger than a scene file may be: refused from its size, before it is read (a sparse file)
@@ -198,7 +186,7 @@ class IncludeTest {
     @Test
     void aNamedPipeIsNotOpenedAsAnIncludedFile() throws Exception {
         Path fifo = dir.resolve("pipe.scene");
-        org.junit.jupiter.api.Assumptions.assumeTrue(mkfifo(fifo), "cannot make a named pipe here");
+        org.junit.jupiter.api.Assumptions.assumeTrue(raytracer.input.Fifos.make(fifo), "cannot make a named pipe here");
         // Reading it would wait for a writer forever: its kind is checked before it is opened.
         Path main = write("main.scene", "include \"pipe.scene\"\n");
         assertEquals(List.of("cannot read the included file \"pipe.scene\": it is a named pipe (FIFO), not a regular file"),

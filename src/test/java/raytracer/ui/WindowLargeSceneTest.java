@@ -15,7 +15,7 @@ import raytracer.lang.SceneError;
  * Checking as one types a scene of 10,000 lines (names, a macro, loops and thousands of
  * statements) does not delay the typing: the text is parsed on a background thread, and each key
  * typed, while a check of the text before it runs, is handled at once. As in
- * {@link WindowResponsivenessTest}, a control thread measures how late the machine itself wakes
+ * {@link WindowResponsivenessTest}, a control thread ({@link MachineDelays}) measures how late the machine itself wakes
  * threads, and only the delay beyond it counts against the window. A key that waited for a check
  * would wait as long as the check takes: the longest wait must stay under half of that (and
  * under 100 ms when a check is quick), and the typical wait under 20 ms.
@@ -23,10 +23,6 @@ import raytracer.lang.SceneError;
 class WindowLargeSceneTest extends WindowTestSupport {
 
     private static final long LIMIT_MILLIS = 100;
-    private static final long CONTROL_SLEEP_NANOS = TimeUnit.MILLISECONDS.toNanos(5);
-
-    private record Wake(long start, long end, long late) {
-    }
 
     /** A scene of {@code lines} lines, most of them statements; its last line is an error. */
     static String largeScene(int lines) {
@@ -63,20 +59,7 @@ class WindowLargeSceneTest extends WindowTestSupport {
                 () -> raytracer.lang.SceneParser.parse(text, "large.scene", dir)).errors()).hasSize(1);
         long checkMillis = TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - checkStart);
 
-        List<Wake> wakes = java.util.Collections.synchronizedList(new ArrayList<>());
-        Thread control = new Thread(() -> {
-            while (!Thread.currentThread().isInterrupted()) {
-                long t0 = System.nanoTime();
-                try {
-                    TimeUnit.NANOSECONDS.sleep(CONTROL_SLEEP_NANOS);
-                } catch (InterruptedException e) {
-                    return;
-                }
-                long t1 = System.nanoTime();
-                wakes.add(new Wake(t0, t1, Math.max(0, t1 - t0 - CONTROL_SLEEP_NANOS)));
-            }
-        }, "control");
-        control.start();
+        MachineDelays machine = new MachineDelays();
 
         // Bursts of keys with pauses longer than the check's delay, so that checks of the text run
         // while the next keys are typed: each key is a change of the document on the event thread.
@@ -104,24 +87,16 @@ class WindowLargeSceneTest extends WindowTestSupport {
                 Thread.sleep(k % 12 == 11 ? MainFrame.CHECK_DELAY_MILLIS + 150 : 40);
             }
         } finally {
-            control.interrupt();
-            control.join();
+            machine.close();
         }
 
         long worst = 0, worstRaw = 0;
         List<Long> waits = new ArrayList<>();
         for (long[] key : keys) {
-            long machine = 0;
-            synchronized (wakes) {
-                for (Wake w : wakes) {
-                    if (w.end >= key[0] && w.start <= key[1]) {
-                        machine = Math.max(machine, w.late);
-                    }
-                }
-            }
-            worst = Math.max(worst, key[1] - key[0] - machine);
+            long late = machine.lateness(key[0], key[1]);
+            worst = Math.max(worst, key[1] - key[0] - late);
             worstRaw = Math.max(worstRaw, key[1] - key[0]);
-            waits.add(key[1] - key[0] - machine);
+            waits.add(key[1] - key[0] - late);
         }
         waits.sort(null);
         assertThat(TimeUnit.NANOSECONDS.toMillis(waits.get(waits.size() / 2)))

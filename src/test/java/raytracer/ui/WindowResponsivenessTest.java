@@ -16,7 +16,7 @@ import org.junit.jupiter.api.Test;
  * second).
  *
  * <p>On a machine shared with other work, the operating system alone can keep any thread off
- * the processor for a while, whatever the window does. A control thread, which only sleeps 5 ms
+ * the processor for a while, whatever the window does. A control thread ({@link MachineDelays}), which only sleeps 5 ms
  * at a time, measures that: how late it wakes up is the machine's doing. An event's wait counts
  * against the window only beyond the control thread's lateness over the same interval. A window
  * that blocked its event thread on the render (an {@code await()}, a lock held by workers)
@@ -31,12 +31,6 @@ class WindowResponsivenessTest extends WindowTestSupport {
      * render waits for seconds.
      */
     private static final long WORST_NANOS = TimeUnit.MILLISECONDS.toNanos(500);
-    private static final long CONTROL_SLEEP_NANOS = TimeUnit.MILLISECONDS.toNanos(5);
-
-    /** One wake-up of the control thread: it slept from {@code start} and woke {@code late} ns late. */
-    private record Wake(long start, long end, long late) {
-    }
-
     /** One event: posted at {@code posted}, run at {@code handled}. */
     private record Event(long posted, long handled) {
         long delay() {
@@ -54,20 +48,7 @@ class WindowResponsivenessTest extends WindowTestSupport {
         }), RENDER_TIMEOUT);
         Rendering r = edt(frame::shown);
 
-        List<Wake> wakes = java.util.Collections.synchronizedList(new ArrayList<>());
-        Thread control = new Thread(() -> {
-            while (!Thread.currentThread().isInterrupted()) {
-                long t0 = System.nanoTime();
-                try {
-                    TimeUnit.NANOSECONDS.sleep(CONTROL_SLEEP_NANOS);
-                } catch (InterruptedException e) {
-                    return;
-                }
-                long t1 = System.nanoTime();
-                wakes.add(new Wake(t0, t1, Math.max(0, t1 - t0 - CONTROL_SLEEP_NANOS)));
-            }
-        }, "control");
-        control.start();
+        MachineDelays machine = new MachineDelays();
 
         List<Event> events = new ArrayList<>();
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(3);
@@ -85,8 +66,7 @@ class WindowResponsivenessTest extends WindowTestSupport {
                 Thread.sleep(20);
             }
         } finally {
-            control.interrupt();
-            control.join();
+            machine.close();
         }
         boolean stillRendering = !r.finished();
         run(() -> frame.cancelAction.actionPerformed(null));
@@ -97,15 +77,8 @@ class WindowResponsivenessTest extends WindowTestSupport {
         List<Long> waits = new ArrayList<>();
         long worstRaw = 0;
         for (Event e : events) {
-            long machine = 0;
-            synchronized (wakes) {
-                for (Wake w : wakes) {
-                    if (w.end >= e.posted && w.start <= e.handled) {
-                        machine = Math.max(machine, w.late);
-                    }
-                }
-            }
-            waits.add(Math.max(0, e.delay() - machine));
+            long late = machine.lateness(e.posted, e.handled);
+            waits.add(Math.max(0, e.delay() - late));
             worstRaw = Math.max(worstRaw, e.delay());
         }
         java.util.Collections.sort(waits);
