@@ -52,8 +52,6 @@ public final class Csg implements Composite {
     private final Operation op;
     private final Shape[] children;
     private final Composite[] composites;
-    /** The children that are spheres (null for the others), to call them without an interface dispatch. */
-    private final Sphere[] spheres;
     private final int[] leafOffset;
     private final int leafCount;
     private final Aabb bounds;
@@ -72,7 +70,6 @@ public final class Csg implements Composite {
         this.op = op;
         this.children = children.toArray(new Shape[0]);
         this.composites = new Composite[this.children.length];
-        this.spheres = new Sphere[this.children.length];
         this.leafOffset = new int[this.children.length];
         int leaves = 0;
         for (int i = 0; i < this.children.length; i++) {
@@ -82,9 +79,6 @@ public final class Csg implements Composite {
                         + " does not enclose a volume");
             }
             leafOffset[i] = leaves;
-            if (c instanceof Sphere sphere) {
-                spheres[i] = sphere;
-            }
             if (c instanceof Composite k) {
                 composites[i] = k;
                 leaves = Math.addExact(leaves, k.leafCount());
@@ -193,9 +187,7 @@ public final class Csg implements Composite {
             int from = out.size();
             boolean inside = false;
             if (mayMeet(ray, i)) {
-                // The common leaves called directly (their classes are final), the others through the interface.
-                Sphere sphere = spheres[i];
-                inside = sphere != null ? sphere.crossings(ray, out) : children[i].crossings(ray, out);
+                inside = children[i].crossings(ray, out);
                 out.offsetLeaves(from, leafOffset[i]);
             }
             out.scratch[st + i] = from;
